@@ -1,0 +1,34 @@
+#pragma once
+
+/// @file
+/// The kinematics (1), generalised (MATH.md B):
+///
+///   ṗ_k = u_k,   ṙ_j = u_j · e(θ_j),   θ̇_j = u_σ(j) · e⊥(θ_j) / |p_σ(j) − f_j|
+///
+/// With one of each: ẋ = u11, ẏ = u12, ṙ = u01 cos θ + u02 sin θ,
+/// θ̇ = (u12 cos θ − u11 sin θ) / √((x − a)² + (y − b)²). θ̇_j is exactly the rate of the
+/// shadowee's bearing seen from f_j, which keeps a shadower that starts on its camouflage
+/// constraint line on it.
+
+#include <vector>
+
+#include "common/core/state.h"
+
+namespace mocam::core {
+
+/// dx/dt of (1) for the inputs `u` (one per robot, shadowees first). `dxdt` is resized.
+void StateDerivative(const Scenario& scenario, const StateVector& x, const std::vector<Vec2>& u,
+                     StateVector* dxdt);
+
+/// Shadower j's share of (1): (ṙ_j, θ̇_j) from its own input, θ_j, and its shadowee's
+/// position p and input u_σ. What a shadower's agent integrates.
+Vec2 ShadowerRates(const Shadower& s, double theta, const Vec2& u_own, const Vec2& p_chased,
+                   const Vec2& u_chased);
+
+/// World velocity of every robot from x and dx/dt: ṗ_k for a shadowee, and for a shadower
+/// q̇_j = ṙ_j e(θ_j) + r_j θ̇_j e⊥(θ_j), its actual motion (not its input u_j, of which (1) uses
+/// only the radial part). `v` is resized.
+void RobotVelocities(const Scenario& scenario, const StateVector& x, const StateVector& dxdt,
+                     std::vector<Vec2>* v);
+
+}  // namespace mocam::core

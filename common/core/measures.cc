@@ -1,0 +1,106 @@
+#include "common/core/measures.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace mocam::core {
+namespace {
+std::size_t U(int i) { return static_cast<std::size_t>(i); }
+constexpr double kInf = std::numeric_limits<double>::infinity();
+}  // namespace
+
+double CclDeviation(const Vec2& f, const Vec2& p, const Vec2& q) {
+  const Vec2 line = p - f;
+  const double length = line.norm();
+  if (length == 0.0) return (q - f).norm();
+  // |cross(p − f, q − f)| / |p − f|: distance of q from the line through f and p.
+  const Vec2 fq = q - f;
+  return std::abs(line.x() * fq.y() - line.y() * fq.x()) / length;
+}
+
+InstantMeasures Measure(const LyapunovFunction& L, const std::vector<Vec2>& z) {
+  const Scenario& s = L.scenario();
+  const int M = s.num_shadowees();
+  InstantMeasures m;
+  m.all_arrived = true;
+  m.all_captured = true;
+  m.target_distance.resize(U(M));
+  for (int k = 0; k < M; ++k) {
+    m.target_distance[U(k)] = (z[U(k)] - s.shadowees[U(k)].target).norm();
+    m.all_arrived = m.all_arrived && m.target_distance[U(k)] <= s.shadowees[U(k)].target_radius;
+  }
+  m.ccl_deviation.resize(s.shadowers.size());
+  m.capture_distance.resize(s.shadowers.size());
+  for (int j = 0; j < s.num_shadowers(); ++j) {
+    const Shadower& sh = s.shadowers[U(j)];
+    const Vec2& q = z[U(M + j)];
+    const Vec2& p = z[U(sh.chases)];
+    m.ccl_deviation[U(j)] = CclDeviation(sh.focal_point, p, q);
+    m.capture_distance[U(j)] = (q - p).norm();
+    m.all_captured = m.all_captured && m.capture_distance[U(j)] <= s.capture_radius;
+  }
+  m.obstacle_clearance.assign(z.size(), kInf);
+  for (int i = 0; i < static_cast<int>(z.size()); ++i) {
+    const double d = i < M ? s.shadowees[U(i)].safety_radius : s.shadowers[U(i - M)].safety_radius;
+    for (const Obstacle& o : s.obstacles) {
+      m.obstacle_clearance[U(i)] =
+          std::min(m.obstacle_clearance[U(i)], (z[U(i)] - o.center).norm() - o.radius - d);
+    }
+  }
+  m.robot_clearance = kInf;
+  for (const LyapunovFunction::Pair& pair : L.pairs()) {
+    const auto radius = [&](int i) {
+      return i < M ? s.shadowees[U(i)].safety_radius : s.shadowers[U(i - M)].safety_radius;
+    };
+    m.robot_clearance = std::min(
+        m.robot_clearance, (z[U(pair.a)] - z[U(pair.b)]).norm() - radius(pair.a) - radius(pair.b));
+  }
+  return m;
+}
+
+RunMonitor::RunMonitor(const LyapunovFunction& L, double L_tolerance)
+    : L_(L), tolerance_(L_tolerance) {
+  summary_.arrival_time.resize(L.scenario().shadowees.size());
+  summary_.capture_time.resize(L.scenario().shadowers.size());
+  summary_.L_monotone_tolerance = L_tolerance;
+}
+
+const InstantMeasures& RunMonitor::Add(double t, const std::vector<Vec2>& z, double L_value) {
+  const Scenario& s = L_.scenario();
+  last_ = Measure(L_, z);
+  RunSummary& out = summary_;
+  ++out.instants;
+  out.t_end = t;
+  out.final_L = L_value;
+  out.converged = last_.converged();
+  if (last_L_) {
+    const double rise = L_value - *last_L_;
+    out.max_L_increase = out.instants == 2 ? rise : std::max(out.max_L_increase, rise);
+    if (!(rise <= tolerance_ * std::max(1.0, std::abs(*last_L_)))) out.L_monotone = false;
+  }
+  last_L_ = L_value;
+  for (double d : last_.ccl_deviation) out.max_ccl_deviation = std::max(out.max_ccl_deviation, d);
+  for (std::size_t k = 0; k < s.shadowees.size(); ++k) {
+    if (!out.arrival_time[k] && last_.target_distance[k] <= s.shadowees[k].target_radius) {
+      out.arrival_time[k] = t;
+    }
+  }
+  for (std::size_t j = 0; j < s.shadowers.size(); ++j) {
+    if (!out.capture_time[j] && last_.capture_distance[j] <= s.capture_radius) {
+      out.capture_time[j] = t;
+    }
+  }
+  if (!s.obstacles.empty()) {
+    const double c = *std::min_element(last_.obstacle_clearance.begin(),
+                                       last_.obstacle_clearance.end());
+    out.min_obstacle_clearance = std::min(out.min_obstacle_clearance.value_or(kInf), c);
+  }
+  if (!L_.pairs().empty()) {
+    out.min_robot_clearance = std::min(out.min_robot_clearance.value_or(kInf),
+                                       last_.robot_clearance);
+  }
+  return last_;
+}
+
+}  // namespace mocam::core

@@ -1,0 +1,73 @@
+#pragma once
+
+/// @file
+/// The measures of a run (MATH.md D): camouflage-constraint-line deviation, capture and arrival
+/// times, clearances, and the monotonicity of L. RunMonitor is fed the run one instant at a
+/// time, so the central simulator (every integration step) and the distributed recorder (every
+/// recorded instant) measure with the same code.
+
+#include <optional>
+#include <vector>
+
+#include "common/core/lyapunov.h"
+#include "common/core/state.h"
+
+namespace mocam::core {
+
+/// Distance of q from the line through f and p (the camouflage constraint line of a shadower
+/// with focal point f chasing a shadowee at p). If p = f the line is undefined and |q − f| is
+/// returned.
+double CclDeviation(const Vec2& f, const Vec2& p, const Vec2& q);
+
+/// The instantaneous measures of one state.
+struct InstantMeasures {
+  std::vector<double> ccl_deviation;       ///< per shadower, m
+  std::vector<double> capture_distance;    ///< per shadower: |q_j − p_σ(j)|, m
+  std::vector<double> target_distance;     ///< per shadowee: |p_k − τ_k|, m
+  std::vector<double> obstacle_clearance;  ///< per robot: min_l |z − o_l| − ro_l − d, m (+∞ if none)
+  double robot_clearance = 0.0;  ///< min over avoiding pairs |z_A − z_B| − d_A − d_B, m (+∞ if none)
+  bool all_arrived = false;      ///< every shadowee inside its target disk
+  bool all_captured = false;     ///< every shadower within the capture radius of its shadowee
+  bool converged() const { return all_arrived && all_captured; }
+};
+
+/// Measures of the state with robot positions z.
+InstantMeasures Measure(const LyapunovFunction& L, const std::vector<Vec2>& z);
+
+/// Everything summary.json reports of a run.
+struct RunSummary {
+  bool converged = false;  ///< converged at t_end
+  double t_end = 0.0;      ///< s
+  double final_L = 0.0;
+  bool L_monotone = true;           ///< L never rose by more than the tolerance between instants
+  double L_monotone_tolerance = 0.0;  ///< the tolerance used, absolute
+  double max_L_increase = 0.0;      ///< the largest rise of L between consecutive instants
+  double max_ccl_deviation = 0.0;   ///< m, over all shadowers and instants
+  std::optional<double> min_obstacle_clearance;  ///< m; absent without obstacles
+  std::optional<double> min_robot_clearance;     ///< m; absent without avoiding pairs
+  std::vector<std::optional<double>> arrival_time;  ///< per shadowee, s; absent if never
+  std::vector<std::optional<double>> capture_time;  ///< per shadower, s; absent if never
+  std::size_t instants = 0;         ///< how many instants were measured
+};
+
+/// Accumulates RunSummary over the instants of a run, in time order.
+class RunMonitor {
+ public:
+  /// `L_tolerance`: allowed rise of L between instants, relative to max(1, L) (rounding).
+  explicit RunMonitor(const LyapunovFunction& L, double L_tolerance = 1e-12);
+
+  /// Adds the instant t with robot positions z and Lyapunov value L_value.
+  /// Returns the instant's measures.
+  const InstantMeasures& Add(double t, const std::vector<Vec2>& z, double L_value);
+
+  const RunSummary& summary() const { return summary_; }
+
+ private:
+  const LyapunovFunction& L_;
+  double tolerance_;
+  RunSummary summary_;
+  InstantMeasures last_;
+  std::optional<double> last_L_;
+};
+
+}  // namespace mocam::core

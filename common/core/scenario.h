@@ -1,0 +1,104 @@
+#pragma once
+
+/// @file
+/// The scenario model: robots, obstacles, gains and run settings of a motion-camouflage run.
+///
+/// Notation follows the paper (seed) and MATH.md. A *shadowee* k sits at p_k and is attracted to
+/// the centre τ_k of its target disk; a *shadower* j lives on the ray from its focal point f_j,
+/// q_j = f_j + r_j e(θ_j), and is attracted to its assigned shadowee σ(j). This header holds data
+/// only; `scenario_loader.h` builds and validates it from YAML, `lyapunov.h` evaluates (5).
+
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace mocam::core {
+
+using Vec2 = Eigen::Vector2d;
+
+/// Unit vector e(θ) = (cos θ, sin θ).
+inline Vec2 UnitVector(double theta) { return {std::cos(theta), std::sin(theta)}; }
+/// Unit normal e⊥(θ) = (−sin θ, cos θ).
+inline Vec2 UnitNormal(double theta) { return {-std::sin(theta), std::cos(theta)}; }
+
+/// Gains of one robot's terms of L (MATH.md B).
+struct Gains {
+  /// α > 0: weight of the robot's own attraction G (α2 of (5) for a shadowee, α1 for a shadower).
+  double alpha = 1.0;
+  /// β ≥ 0: weight of every obstacle term β G / W of this robot (β_il of (5), one value for all l).
+  double beta = 1.0;
+  /// γ > 0: weight of the singularity term γ V_σ(j) / S_j; read for shadowers only.
+  double gamma = 0.1;
+  /// δ > 0 per velocity component (x, y): the convergence parameters of (6)
+  /// (δ1, δ2 for the shadower, δ3, δ4 for the shadowee).
+  Vec2 delta{10.0, 10.0};
+};
+
+/// A prey robot, moving freely in the plane.
+struct Shadowee {
+  std::string id;
+  Vec2 initial_position{0.0, 0.0};  ///< p_k(0), m, world frame
+  Vec2 target{0.0, 0.0};            ///< τ_k = (p1, p2), centre of the target disk, m
+  double target_radius = 0.5;       ///< r_t, m; arrival is |p_k − τ_k| ≤ r_t
+  Gains gains;
+  double safety_radius = 0.0;              ///< d ≥ 0, m; 0 is a point mass
+  std::optional<double> max_speed;         ///< |v| limit, m/s, applied by uniform scaling
+};
+
+/// A predator robot constrained to the ray from its focal point (its camouflage constraint line).
+struct Shadower {
+  std::string id;
+  Vec2 focal_point{0.0, 0.0};  ///< f_j = (a, b), m, world frame
+  int chases = -1;             ///< σ(j): index into Scenario::shadowees
+  double initial_r = 0.0;      ///< r_j(0) > 0, m
+  double initial_theta = 0.0;  ///< θ_j(0), rad; equals the bearing of σ(j) from f_j (on the CCL)
+  Gains gains;
+  double safety_radius = 0.0;       ///< d ≥ 0, m
+  std::optional<double> max_speed;  ///< |v| limit, m/s, applied by uniform scaling
+};
+
+/// A fixed disk obstacle FO_l.
+struct Obstacle {
+  std::string id;
+  Vec2 center{0.0, 0.0};  ///< o_l = (o1l, o2l), m
+  double radius = 0.0;    ///< ro_l ≥ 0, m
+};
+
+enum class IntegratorKind {
+  kRk4,     ///< classical fixed-step Runge–Kutta 4 (the LbCS literature's choice)
+  kDopri5,  ///< adaptive, error-controlled Dormand–Prince 5(4) for reference runs
+};
+
+/// How the central simulator (and the lock-step distributed run) integrates (1).
+struct IntegrationOptions {
+  IntegratorKind method = IntegratorKind::kRk4;
+  double step_s = 0.01;          ///< fixed step h (RK4), or the initial step (DOPRI5), s
+  double t_max_s = 200.0;        ///< the run ends at t_max at the latest, s
+  double record_interval_s = 0.1;  ///< spacing of recorded rows in trace.csv, s
+  double abs_tol = 1e-10;        ///< DOPRI5 absolute tolerance
+  double rel_tol = 1e-10;        ///< DOPRI5 relative tolerance
+  bool stop_when_converged = true;  ///< end at the first instant every robot has arrived/captured
+};
+
+/// Everything that defines a run. Indices: robot i < M is shadowee i, robot M + j is shadower j.
+struct Scenario {
+  int version = 1;
+  std::string name;
+  std::string description;
+  std::string source;  ///< file the scenario was loaded from (for messages), may be empty
+  std::vector<Shadowee> shadowees;
+  std::vector<Shadower> shadowers;
+  std::vector<Obstacle> obstacles;
+  /// η ≥ 0: weight of the inter-robot avoidance terms η (G_A + G_B) / D_AB (MATH.md B).
+  double eta = 1.0;
+  /// ε_capture > 0, m: shadower j is captured on σ(j) when |q_j − p_σ(j)| ≤ ε_capture.
+  double capture_radius = 0.5;
+  IntegrationOptions integration;
+
+  int num_shadowees() const { return static_cast<int>(shadowees.size()); }
+  int num_shadowers() const { return static_cast<int>(shadowers.size()); }
+  int num_robots() const { return num_shadowees() + num_shadowers(); }
+};
+
+}  // namespace mocam::core

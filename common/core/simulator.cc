@@ -1,0 +1,172 @@
+#include "common/core/simulator.h"
+
+#include <boost/numeric/odeint.hpp>
+#include <cmath>
+#include <limits>
+
+#include "common/core/kinematics.h"
+
+namespace mocam::core {
+
+namespace odeint = boost::numeric::odeint;
+
+ClosedLoopSystem::ClosedLoopSystem(const LyapunovFunction& L)
+    : L_(L), ws_(L.num_robots()), u_(static_cast<std::size_t>(L.num_robots())) {}
+
+void ClosedLoopSystem::operator()(const StateVector& x, StateVector& dxdt, double /*t*/) {
+  Evaluate(x, &dxdt, nullptr, nullptr);
+}
+
+void ClosedLoopSystem::Evaluate(const StateVector& x, StateVector* dxdt, double* L_value,
+                                double* L_dot) {
+  ++evaluations_;
+  const double ldot = AllInputs(L_, x, &ws_, &u_, L_value);
+  if (std::isnan(ldot)) {
+    left_domain_ = true;
+    dxdt->assign(x.size(), std::numeric_limits<double>::quiet_NaN());
+  } else {
+    StateDerivative(L_.scenario(), x, u_, dxdt);
+  }
+  if (L_dot != nullptr) *L_dot = ldot;
+}
+
+TraceRow MakeTraceRow(ClosedLoopSystem& system, const Scenario& scenario, double t,
+                      const StateVector& x) {
+  TraceRow row;
+  row.t = t;
+  row.x = x;
+  StateVector dxdt;
+  system.Evaluate(x, &dxdt, &row.L, &row.L_dot);
+  row.position = system.positions();
+  row.input = system.input();
+  RobotVelocities(scenario, x, dxdt, &row.velocity);
+  return row;
+}
+
+namespace {
+
+/// Shared bookkeeping of both integrators: per-step measures, recording, stopping.
+class RunLoop {
+ public:
+  RunLoop(const LyapunovFunction& L, ClosedLoopSystem& system, const SimulationHooks& hooks,
+          SimulationResult* result)
+      : L_(L), system_(system), hooks_(hooks), result_(result), monitor_(L) {}
+
+  /// Measures the state x reached at time t (an integration step end). Returns true to go on.
+  bool Step(double t, const StateVector& x) {
+    RobotPositions(L_.scenario(), x, &z_);
+    const double L_value = L_.Value(z_);
+    if (L_value == LyapunovFunction::kOutsideDomain || system_.left_domain()) {
+      result_->left_domain = true;
+      result_->stop_reason = "left the domain D at t = " + std::to_string(t) +
+                             " s (the step is too large for the scenario)";
+      return false;
+    }
+    const InstantMeasures& m = monitor_.Add(t, z_, L_value);
+    if (hooks_.progress && (++since_progress_ >= 2000)) {
+      since_progress_ = 0;
+      hooks_.progress(t, L_.scenario().integration.t_max_s);
+    }
+    if (m.converged() && L_.scenario().integration.stop_when_converged) {
+      result_->stop_reason = "converged";
+      return false;
+    }
+    return true;
+  }
+
+  void Record(double t, const StateVector& x) {
+    if (hooks_.record) result_->rows.push_back(MakeTraceRow(system_, L_.scenario(), t, x));
+  }
+
+  void Finish() {
+    result_->summary = monitor_.summary();
+    if (result_->stop_reason.empty()) result_->stop_reason = "t_max";
+    result_->evaluations = system_.evaluations();
+  }
+
+ private:
+  const LyapunovFunction& L_;
+  ClosedLoopSystem& system_;
+  const SimulationHooks& hooks_;
+  SimulationResult* result_;
+  RunMonitor monitor_;
+  std::vector<Vec2> z_;
+  int since_progress_ = 0;
+};
+
+void RunRk4(const Scenario& scenario, ClosedLoopSystem& system, RunLoop& loop,
+            SimulationResult* result) {
+  const IntegrationOptions& opt = scenario.integration;
+  const double h = opt.step_s;
+  // Step count and record stride from the settings; t_n = n h avoids drift from summing h.
+  const auto num_steps = static_cast<std::size_t>(std::ceil(opt.t_max_s / h - 1e-9));
+  const auto stride =
+      std::max<std::size_t>(1, static_cast<std::size_t>(std::llround(opt.record_interval_s / h)));
+  odeint::runge_kutta4<StateVector> stepper;
+  StateVector x = InitialState(scenario);
+  loop.Record(0.0, x);
+  if (!loop.Step(0.0, x)) return;
+  double t = 0.0;
+  for (std::size_t n = 1; n <= num_steps; ++n) {
+    const double t_next = std::min(static_cast<double>(n) * h, opt.t_max_s);
+    stepper.do_step(std::ref(system), x, t, t_next - t);
+    t = t_next;
+    ++result->steps;
+    const bool go_on = loop.Step(t, x);
+    if (!result->left_domain && (n % stride == 0 || !go_on || n == num_steps)) loop.Record(t, x);
+    if (!go_on) return;
+  }
+}
+
+void RunDopri5(const Scenario& scenario, ClosedLoopSystem& system, RunLoop& loop,
+               SimulationResult* result) {
+  const IntegrationOptions& opt = scenario.integration;
+  auto stepper = odeint::make_dense_output(opt.abs_tol, opt.rel_tol,
+                                           odeint::runge_kutta_dopri5<StateVector>());
+  StateVector x = InitialState(scenario);
+  stepper.initialize(x, 0.0, opt.step_s);
+  loop.Record(0.0, x);
+  if (!loop.Step(0.0, x)) return;
+  std::size_t next_record = 1;
+  StateVector x_record(x.size());
+  while (stepper.current_time() < opt.t_max_s) {
+    // Do not step past t_max: shrink the last step.
+    if (stepper.current_time() + stepper.current_time_step() > opt.t_max_s) {
+      stepper.initialize(stepper.current_state(), stepper.current_time(),
+                         opt.t_max_s - stepper.current_time());
+    }
+    const auto [t0, t1] = stepper.do_step(std::ref(system));
+    ++result->steps;
+    // Dense output at the record instants inside the step.
+    for (double t_rec = static_cast<double>(next_record) * opt.record_interval_s;
+         t_rec < t1 && t_rec > t0; t_rec = static_cast<double>(++next_record) *
+                                          opt.record_interval_s) {
+      stepper.calc_state(t_rec, x_record);
+      loop.Record(t_rec, x_record);
+    }
+    const bool go_on = loop.Step(t1, stepper.current_state());
+    if (result->left_domain) return;
+    if (!go_on || t1 >= opt.t_max_s) {
+      loop.Record(t1, stepper.current_state());
+      return;
+    }
+  }
+}
+
+}  // namespace
+
+SimulationResult Simulate(const Scenario& scenario, const SimulationHooks& hooks) {
+  const LyapunovFunction L(scenario);
+  ClosedLoopSystem system(L);
+  SimulationResult result;
+  RunLoop loop(L, system, hooks, &result);
+  if (scenario.integration.method == IntegratorKind::kRk4) {
+    RunRk4(scenario, system, loop, &result);
+  } else {
+    RunDopri5(scenario, system, loop, &result);
+  }
+  loop.Finish();
+  return result;
+}
+
+}  // namespace mocam::core

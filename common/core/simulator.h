@@ -1,0 +1,76 @@
+#pragma once
+
+/// @file
+/// The central reference simulator: integrates the closed loop (1) + (6) of every robot in one
+/// process, with the fixed-step RK4 or the adaptive DOPRI5 of Boost.Odeint, records trace rows
+/// and measures the run at every integration step.
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "common/core/controller.h"
+#include "common/core/measures.h"
+
+namespace mocam::core {
+
+/// The closed-loop vector field x ↦ dx/dt of (1) with the inputs of (6), in Boost.Odeint's
+/// system signature. Holds scratch buffers: one instance per thread.
+class ClosedLoopSystem {
+ public:
+  explicit ClosedLoopSystem(const LyapunovFunction& L);
+
+  /// dx/dt at x. Outside D the derivative is NaN and left_domain() becomes true.
+  void operator()(const StateVector& x, StateVector& dxdt, double t);
+
+  /// dx/dt at x and, at the same time, the inputs u (`input()`), L(x) and L̇(x).
+  void Evaluate(const StateVector& x, StateVector* dxdt, double* L_value, double* L_dot);
+
+  const std::vector<Vec2>& input() const { return u_; }
+  const std::vector<Vec2>& positions() const { return ws_.z; }
+  bool left_domain() const { return left_domain_; }
+  std::size_t evaluations() const { return evaluations_; }
+
+ private:
+  const LyapunovFunction& L_;
+  ControllerWorkspace ws_;
+  std::vector<Vec2> u_;
+  bool left_domain_ = false;
+  std::size_t evaluations_ = 0;
+};
+
+/// One recorded instant: what a row of trace.csv holds.
+struct TraceRow {
+  double t = 0.0;               ///< s
+  StateVector x;                ///< the state of (1)
+  std::vector<Vec2> position;   ///< z_i, m, world
+  std::vector<Vec2> velocity;   ///< world velocity of each robot, m/s (kinematics.h)
+  std::vector<Vec2> input;      ///< u_i of (6), m/s
+  double L = 0.0;               ///< L(x)
+  double L_dot = 0.0;           ///< L̇ = Σ w·u (= −Σ δ|u|² without speed limits)
+};
+
+/// Fills a TraceRow at state x (one evaluation of the closed loop).
+TraceRow MakeTraceRow(ClosedLoopSystem& system, const Scenario& scenario, double t,
+                      const StateVector& x);
+
+struct SimulationResult {
+  std::vector<TraceRow> rows;  ///< at the record interval, plus the final instant
+  RunSummary summary;          ///< measured at every integration step
+  std::string stop_reason;     ///< "converged", "t_max", or why the run stopped early
+  bool left_domain = false;    ///< an evaluation fell outside D (a step too large)
+  std::size_t steps = 0;       ///< accepted integration steps
+  std::size_t evaluations = 0; ///< closed-loop evaluations
+};
+
+struct SimulationHooks {
+  /// Called now and then with the current time; for progress display.
+  std::function<void(double t_s, double t_max_s)> progress;
+  /// Record trace rows (off for benchmarks of the integration alone).
+  bool record = true;
+};
+
+/// Runs `scenario` (valid) with its IntegrationOptions.
+SimulationResult Simulate(const Scenario& scenario, const SimulationHooks& hooks = {});
+
+}  // namespace mocam::core
