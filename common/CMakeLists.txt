@@ -1,4 +1,5 @@
 add_subdirectory(core)
+add_subdirectory(runtime)
 if(MOCAM_WITH_DDS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/dds/CMakeLists.txt)
   add_subdirectory(dds)
 endif()

@@ -43,6 +43,19 @@ TraceRow MakeTraceRow(ClosedLoopSystem& system, const Scenario& scenario, double
   return row;
 }
 
+std::size_t FixedStepCount(const IntegrationOptions& options) {
+  return static_cast<std::size_t>(std::ceil(options.t_max_s / options.step_s - 1e-9));
+}
+
+double FixedStepTime(const IntegrationOptions& options, std::size_t n) {
+  return std::min(static_cast<double>(n) * options.step_s, options.t_max_s);
+}
+
+std::size_t RecordStride(const IntegrationOptions& options) {
+  return std::max<std::size_t>(
+      1, static_cast<std::size_t>(std::llround(options.record_interval_s / options.step_s)));
+}
+
 namespace {
 
 /// Shared bookkeeping of both integrators: per-step measures, recording, stopping.
@@ -97,18 +110,15 @@ class RunLoop {
 void RunRk4(const Scenario& scenario, ClosedLoopSystem& system, RunLoop& loop,
             SimulationResult* result) {
   const IntegrationOptions& opt = scenario.integration;
-  const double h = opt.step_s;
-  // Step count and record stride from the settings; t_n = n h avoids drift from summing h.
-  const auto num_steps = static_cast<std::size_t>(std::ceil(opt.t_max_s / h - 1e-9));
-  const auto stride =
-      std::max<std::size_t>(1, static_cast<std::size_t>(std::llround(opt.record_interval_s / h)));
+  const std::size_t num_steps = FixedStepCount(opt);
+  const std::size_t stride = RecordStride(opt);
   odeint::runge_kutta4<StateVector> stepper;
   StateVector x = InitialState(scenario);
   loop.Record(0.0, x);
   if (!loop.Step(0.0, x)) return;
   double t = 0.0;
   for (std::size_t n = 1; n <= num_steps; ++n) {
-    const double t_next = std::min(static_cast<double>(n) * h, opt.t_max_s);
+    const double t_next = FixedStepTime(opt, n);
     stepper.do_step(std::ref(system), x, t, t_next - t);
     t = t_next;
     ++result->steps;

@@ -70,6 +70,14 @@ struct SimulationHooks {
   bool record = true;
 };
 
+/// Number of fixed steps of h = step_s that reach t_max (the last may be shorter).
+std::size_t FixedStepCount(const IntegrationOptions& options);
+/// Time of fixed step n: t_n = min(n h, t_max); computed from n so that it does not drift.
+double FixedStepTime(const IntegrationOptions& options, std::size_t n);
+
+/// Fixed-step runs record every RecordStride() steps: round(record_interval / h), at least 1.
+std::size_t RecordStride(const IntegrationOptions& options);
+
 /// Runs `scenario` (valid) with its IntegrationOptions.
 SimulationResult Simulate(const Scenario& scenario, const SimulationHooks& hooks = {});
 

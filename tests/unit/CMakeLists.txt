@@ -2,6 +2,6 @@
 file(GLOB MOCAM_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
 foreach(src ${MOCAM_UNIT_TESTS})
   get_filename_component(name ${src} NAME_WE)
-  mocam_add_test(${name} SOURCES ${src} LIBS mocam_core LABELS unit)
+  mocam_add_test(${name} SOURCES ${src} LIBS mocam_core mocam_runtime LABELS unit)
 endforeach()
 # Tests that run the mocam binary learn where it is from the environment.

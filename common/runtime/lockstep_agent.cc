@@ -1,0 +1,180 @@
+#include "common/runtime/lockstep_agent.h"
+
+#include "common/core/kinematics.h"
+#include "common/core/simulator.h"
+
+namespace mocam::runtime {
+namespace {
+
+std::size_t U(int i) { return static_cast<std::size_t>(i); }
+
+/// Stage-point coefficients of the classical RK4 tableau: X^{n,s} = x_n + c_s h k_{s−1}.
+constexpr double kStageC[4] = {0.0, 0.5, 0.5, 1.0};
+/// Weights b of the final combination, formed as Boost.Odeint's runge_kutta4 forms them.
+const double kWeightB[4] = {1.0 / 6.0, 1.0 / 3.0, 1.0 / 3.0, 1.0 / 6.0};
+
+}  // namespace
+
+LockstepAgent::LockstepAgent(const core::LyapunovFunction& L, int robot)
+    : L_(L),
+      layout_(L.scenario()),
+      robot_(robot),
+      is_shadower_(layout_.is_shadower(robot)),
+      shadower_index_(is_shadower_ ? robot - layout_.num_shadowees() : -1),
+      chased_robot_(is_shadower_ ? L.scenario().shadowers[U(shadower_index_)].chases : -1),
+      ws_(L.num_robots()),
+      x_(layout_.size(), 0.0) {
+  for (int i : L.RequiredRobots(robot)) {
+    if (i != robot) peers_.push_back(i);
+  }
+  num_steps_ = core::FixedStepCount(L.scenario().integration);
+}
+
+double LockstepAgent::StepTime(std::uint64_t n) const {
+  return core::FixedStepTime(L_.scenario().integration, n);
+}
+
+RobotSample LockstepAgent::Start() {
+  const core::StateVector x0 = core::InitialState(L_.scenario());
+  RobotSample committed;
+  committed.robot = robot_;
+  if (is_shadower_) {
+    committed.r = x0[layout_.r(shadower_index_)];
+    committed.theta = x0[layout_.theta(shadower_index_)];
+  } else {
+    committed.position = Vec2(x0[layout_.p(robot_)], x0[layout_.p(robot_) + 1]);
+  }
+  return Resume(committed);
+}
+
+RobotSample LockstepAgent::Resume(const RobotSample& committed) {
+  step_ = committed.step;
+  stage_ = 0;
+  x_n_ = is_shadower_ ? Vec2(committed.r, committed.theta) : committed.position;
+  stage_point_ = x_n_;
+  pending_input_.reset();
+  finished_ = step_ >= num_steps_;
+  const std::uint64_t key = 4 * step_;
+  for (auto& [robot, samples] : inbox_) samples.erase(samples.begin(), samples.lower_bound(key));
+  last_ = MakeSample(committed.input);
+  last_.velocity = committed.velocity;
+  return last_;
+}
+
+bool LockstepAgent::Receive(const RobotSample& sample) {
+  bool is_peer = false;
+  for (int p : peers_) is_peer = is_peer || p == sample.robot;
+  if (!is_peer || sample.key() < 4 * step_ + static_cast<std::uint64_t>(stage_)) return false;
+  inbox_[sample.robot][sample.key()] = sample;
+  return true;
+}
+
+const RobotSample* LockstepAgent::Find(int robot, std::uint64_t key) const {
+  const auto per_robot = inbox_.find(robot);
+  if (per_robot == inbox_.end()) return nullptr;
+  const auto it = per_robot->second.find(key);
+  return it == per_robot->second.end() ? nullptr : &it->second;
+}
+
+RobotSample LockstepAgent::MakeSample(const Vec2& own_input) const {
+  RobotSample s;
+  s.robot = robot_;
+  s.step = step_;
+  s.stage = stage_;
+  const double t_n = StepTime(step_);
+  s.t_s = t_n + kStageC[stage_] * (StepTime(step_ + 1) - t_n);
+  if (is_shadower_) {
+    s.r = stage_point_.x();
+    s.theta = stage_point_.y();
+    s.position = L_.scenario().shadowers[U(shadower_index_)].focal_point +
+                 s.r * core::UnitVector(s.theta);
+  } else {
+    s.position = stage_point_;
+  }
+  s.input = own_input;
+  return s;
+}
+
+std::optional<RobotSample> LockstepAgent::TryAdvance() {
+  if (finished_ || outside_domain_) return std::nullopt;
+  const std::uint64_t key = 4 * step_ + static_cast<std::uint64_t>(stage_);
+
+  // 1. The own input at X^{n,s}, from the stage points of every robot needed.
+  if (!pending_input_) {
+    for (int peer : peers_) {
+      const RobotSample* s = Find(peer, key);
+      if (s == nullptr) {
+        waiting_for_ = peer;
+        return std::nullopt;
+      }
+      if (layout_.is_shadower(peer)) {
+        const int j = peer - layout_.num_shadowees();
+        x_[layout_.r(j)] = s->r;
+        x_[layout_.theta(j)] = s->theta;
+      } else {
+        x_[layout_.p(peer)] = s->position.x();
+        x_[layout_.p(peer) + 1] = s->position.y();
+      }
+    }
+    if (is_shadower_) {
+      x_[layout_.r(shadower_index_)] = stage_point_.x();
+      x_[layout_.theta(shadower_index_)] = stage_point_.y();
+    } else {
+      x_[layout_.p(robot_)] = stage_point_.x();
+      x_[layout_.p(robot_) + 1] = stage_point_.y();
+    }
+    core::ControlInput input;
+    if (!core::ShareInput(L_, robot_, x_, &ws_, &input)) {
+      outside_domain_ = true;
+      return std::nullopt;
+    }
+    pending_input_ = input.u;
+  }
+
+  // 2. The own rate k_s of (1).
+  Vec2 rate;
+  Vec2 velocity;
+  if (is_shadower_) {
+    // θ̇_j needs u_σ(j) at this stage point: it comes with the shadowee's next sample.
+    const RobotSample* next = Find(chased_robot_, key + 1);
+    const RobotSample* here = Find(chased_robot_, key);
+    if (next == nullptr || here == nullptr) {
+      waiting_for_ = chased_robot_;
+      return std::nullopt;
+    }
+    const core::Shadower& me = L_.scenario().shadowers[U(shadower_index_)];
+    rate = core::ShadowerRates(me, stage_point_.y(), *pending_input_, here->position, next->input);
+    // q̇ = ṙ e(θ) + r θ̇ e⊥(θ)
+    velocity = rate.x() * core::UnitVector(stage_point_.y()) +
+               stage_point_.x() * rate.y() * core::UnitNormal(stage_point_.y());
+  } else {
+    rate = *pending_input_;  // (1): ṗ = u
+    velocity = rate;
+  }
+  waiting_for_ = -1;
+  k_[stage_] = rate;
+  const Vec2 input = *pending_input_;
+  pending_input_.reset();
+
+  // 3. The next stage point, or x_{n+1} (Boost.Odeint's runge_kutta4 arithmetic).
+  const double h = StepTime(step_ + 1) - StepTime(step_);
+  if (stage_ < 3) {
+    stage_point_ = x_n_ + (kStageC[stage_ + 1] * h) * k_[stage_];
+    ++stage_;
+  } else {
+    x_n_ = x_n_ + (kWeightB[0] * h) * k_[0] + (kWeightB[1] * h) * k_[1] +
+           (kWeightB[2] * h) * k_[2] + (kWeightB[3] * h) * k_[3];
+    stage_point_ = x_n_;
+    ++step_;
+    stage_ = 0;
+    finished_ = step_ >= num_steps_;
+  }
+  // A shadower still reads its shadowee's sample of the new current key; older ones can go.
+  const std::uint64_t now = 4 * step_ + static_cast<std::uint64_t>(stage_);
+  for (auto& [robot, samples] : inbox_) samples.erase(samples.begin(), samples.lower_bound(now));
+  last_ = MakeSample(input);
+  last_.velocity = velocity;
+  return last_;
+}
+
+}  // namespace mocam::runtime

@@ -1,0 +1,62 @@
+#!/usr/bin/env bash
+# mocam bootstrap: installs what is missing on Debian 12, builds, and runs the main job or the tests.
+#
+#   deploy/bootstrap.sh main   # set up, build, run paper scenario 1 (trace, summary, figures in out/)
+#   deploy/bootstrap.sh test   # set up, build, run every test (Release suite + ASan/UBSan unit tests)
+#
+# Environment: MOCAM_JOBS (parallel build jobs, default: nproc), MOCAM_SKIP_APT=1 (do not apt-get).
+set -euo pipefail
+
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+cd "$here"
+jobs=${MOCAM_JOBS:-$(nproc)}
+
+packages=(
+  build-essential cmake git pkg-config
+  libeigen3-dev libyaml-cpp-dev libboost-dev libcli11-dev nlohmann-json3-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+  libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
+  gnuplot-nox iproute2 procps
+)
+
+install_packages() {
+  [[ ${MOCAM_SKIP_APT:-0} == 1 ]] && return 0
+  local missing=()
+  for p in "${packages[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  done
+  ((${#missing[@]} == 0)) && return 0
+  echo "bootstrap: installing ${missing[*]}"
+  local sudo=""
+  [[ $(id -u) != 0 ]] && sudo=sudo
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
+}
+
+build() {  # build DIR [cmake options...]
+  local dir=$1; shift
+  cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=Release "$@" >/dev/null
+  cmake --build "$dir" -j "$jobs"
+}
+
+case "${1:-}" in
+  main)
+    install_packages
+    build build
+    mkdir -p out
+    exec build/bin/mocam simulate deploy/scenarios/paper-scenario-1.yaml --out out/paper-scenario-1
+    ;;
+  test)
+    install_packages
+    # The unit tests under AddressSanitizer and UndefinedBehaviorSanitizer first, then the whole
+    # suite (unit, command-line and multi-process tests) in the Release build.
+    build build-asan -DMOCAM_SANITIZE=ON -DMOCAM_WITH_DDS=OFF -DMOCAM_BUILD_BENCHMARKS=OFF
+    (cd build-asan && ctest --output-on-failure -j "$jobs" -L unit --timeout 600)
+    build build
+    (cd build && ctest --output-on-failure -j "$jobs" --timeout 600)
+    ;;
+  *)
+    echo "usage: deploy/bootstrap.sh main|test" >&2
+    exit 2
+    ;;
+esac

@@ -1,0 +1,133 @@
+// The lock-step stage machine, run by one LockstepAgent per robot over an in-memory bus, must
+// reproduce the central RK4 simulation (core::Simulate) step by step: the same method and step,
+// computed by robots that each hold only their own state.
+
+#include "common/runtime/lockstep_agent.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <deque>
+#include <memory>
+
+#include "common/core/simulator.h"
+#include "tests/support/paper_scenarios.h"
+
+namespace mocam::runtime {
+namespace {
+
+using core::Scenario;
+
+/// Runs one agent per robot, delivering every published sample to every agent (in publication
+/// order, like a reliable DDS topic per robot) until all have finished. Returns the committed
+/// samples (stage 0) of every robot by step.
+std::vector<std::vector<RobotSample>> RunOverBus(const Scenario& scenario) {
+  const core::LyapunovFunction L(scenario);
+  std::vector<std::unique_ptr<LockstepAgent>> agents;
+  std::deque<RobotSample> bus;
+  std::vector<std::vector<RobotSample>> committed(static_cast<std::size_t>(L.num_robots()));
+  for (int i = 0; i < L.num_robots(); ++i) {
+    agents.push_back(std::make_unique<LockstepAgent>(L, i));
+    bus.push_back(agents.back()->Start());
+  }
+  while (!bus.empty()) {
+    const RobotSample sample = bus.front();
+    bus.pop_front();
+    if (sample.stage == 0) committed[static_cast<std::size_t>(sample.robot)].push_back(sample);
+    for (auto& agent : agents) {
+      agent->Receive(sample);
+      while (auto next = agent->TryAdvance()) bus.push_back(*next);
+    }
+  }
+  for (auto& agent : agents) EXPECT_TRUE(agent->finished()) << "waiting for " << agent->waiting_for();
+  return committed;
+}
+
+/// Largest difference between the lock-step committed states and the simulator's rows.
+double MaxDeviation(const Scenario& scenario_in, double t_max) {
+  Scenario scenario = scenario_in;
+  scenario.integration.t_max_s = t_max;
+  scenario.integration.stop_when_converged = false;
+  scenario.integration.record_interval_s = scenario.integration.step_s;  // every step
+  const core::SimulationResult reference = core::Simulate(scenario);
+  const auto committed = RunOverBus(scenario);
+  const core::StateLayout layout(scenario);
+  double worst = 0.0;
+  for (std::size_t n = 0; n < reference.rows.size(); ++n) {
+    const core::StateVector& x = reference.rows[n].x;
+    for (int i = 0; i < layout.num_robots(); ++i) {
+      const auto& samples = committed[static_cast<std::size_t>(i)];
+      EXPECT_EQ(samples.size(), reference.rows.size());
+      if (n >= samples.size()) return 1e300;
+      const RobotSample& s = samples[n];
+      EXPECT_EQ(s.step, n);
+      if (layout.is_shadower(i)) {
+        const int j = i - layout.num_shadowees();
+        worst = std::max(worst, std::abs(s.r - x[layout.r(j)]));
+        worst = std::max(worst, std::abs(s.theta - x[layout.theta(j)]));
+      } else {
+        worst = std::max(worst, std::abs(s.position.x() - x[layout.p(i)]));
+        worst = std::max(worst, std::abs(s.position.y() - x[layout.p(i) + 1]));
+      }
+    }
+  }
+  return worst;
+}
+
+// Tolerance: the issue asks for 1e-9 in every state variable; both sides run the same
+// arithmetic, so we expect far less and check 1e-12.
+constexpr double kTolerance = 1e-12;
+
+TEST(LockstepAgentTest, PaperScenario1EqualsCentralRk4) {
+  EXPECT_LE(MaxDeviation(testing::PaperScenario1(), 30.0), kTolerance);
+}
+
+TEST(LockstepAgentTest, PaperScenario2EqualsCentralRk4) {
+  EXPECT_LE(MaxDeviation(testing::PaperScenario2(), 30.0), kTolerance);
+}
+
+TEST(LockstepAgentTest, MultiRobotEqualsCentralRk4) {
+  Scenario s = testing::PaperScenario2();
+  core::Shadowee second = s.shadowees[0];
+  second.id = "second";
+  second.initial_position = {-20.0, 10.0};
+  second.target = {-5.0, 30.0};
+  s.shadowees.push_back(second);
+  core::Shadower other = s.shadowers[0];
+  other.id = "other";
+  other.focal_point = {5.0, 40.0};
+  other.chases = 0;
+  other.initial_r = 5.0;
+  other.initial_theta = std::atan2(25.0 - 40.0, 0.0 - 5.0);
+  s.shadowers.push_back(other);
+  core::Shadower third = s.shadowers[0];
+  third.id = "third";
+  third.focal_point = {-30.0, 0.0};
+  third.chases = 1;
+  third.initial_r = 4.0;
+  third.initial_theta = std::atan2(10.0, 10.0);
+  s.shadowers.push_back(third);
+  s.eta = 1.0;
+  const double dev = MaxDeviation(s, 10.0);
+  RecordProperty("max_deviation", std::to_string(dev));
+  std::printf("multi-robot max deviation %.3g\n", dev);
+  EXPECT_LE(dev, kTolerance);
+}
+
+TEST(LockstepAgentTest, ShorterLastStepMatches) {
+  Scenario s = testing::PaperScenario1();
+  s.integration.step_s = 0.03;  // 1.0 / 0.03 is not an integer: the last step is shorter
+  EXPECT_LE(MaxDeviation(s, 1.0), kTolerance);
+}
+
+TEST(LockstepAgentTest, WaitsForMissingPeer) {
+  const Scenario s = testing::PaperScenario1();
+  const core::LyapunovFunction L(s);
+  LockstepAgent prey(L, 0);
+  prey.Start();
+  EXPECT_FALSE(prey.TryAdvance().has_value());
+  EXPECT_EQ(prey.waiting_for(), 1);
+}
+
+}  // namespace
+}  // namespace mocam::runtime
