@@ -1,0 +1,121 @@
+#include "common/runtime/realtime_agent.h"
+
+#include <cmath>
+#include <sstream>
+
+namespace mocam::runtime {
+namespace {
+std::size_t U(int i) { return static_cast<std::size_t>(i); }
+}  // namespace
+
+RealtimeAgent::RealtimeAgent(const core::LyapunovFunction& L, int robot, Plant* plant,
+                             double stale_timeout_s, double time_scale)
+    : L_(L),
+      layout_(L.scenario()),
+      robot_(robot),
+      is_shadower_(layout_.is_shadower(robot)),
+      shadower_index_(is_shadower_ ? robot - layout_.num_shadowees() : -1),
+      plant_(plant),
+      stale_timeout_s_(stale_timeout_s),
+      time_scale_(time_scale),
+      ws_(L.num_robots()),
+      x_(layout_.size(), 0.0) {
+  for (int i : L.RequiredRobots(robot)) {
+    if (i != robot) peers_.push_back(i);
+  }
+}
+
+RobotSample RealtimeAgent::Current(double t_s) const {
+  RobotSample s;
+  s.robot = robot_;
+  s.step = step_;
+  s.t_s = t_s;
+  s.position = plant_->Position();
+  if (is_shadower_) {
+    const Vec2 d = s.position - L_.scenario().shadowers[U(shadower_index_)].focal_point;
+    s.r = d.norm();
+    s.theta = std::atan2(d.y(), d.x());
+  }
+  s.input = last_input_;
+  s.velocity = last_velocity_;
+  return s;
+}
+
+RealtimeAgent::Tick RealtimeAgent::Step(
+    const std::function<std::optional<PeerState>(int peer)>& latest, double t_s, double dt_s) {
+  Tick tick;
+  const core::Scenario& scenario = L_.scenario();
+  std::optional<PeerState> chased;
+  for (int peer : peers_) {
+    const std::optional<PeerState> state = latest(peer);
+    const std::string& id = peer < layout_.num_shadowees()
+                                ? scenario.shadowees[U(peer)].id
+                                : scenario.shadowers[U(peer - layout_.num_shadowees())].id;
+    if (!state) {
+      tick.holding = true;
+      tick.reason = "no state from " + id;
+      break;
+    }
+    if (state->age_s > stale_timeout_s_) {
+      std::ostringstream why;
+      why << "state from " << id << " is " << std::lround(state->age_s * 1e3) << " ms old (timeout "
+          << std::lround(stale_timeout_s_ * 1e3) << " ms)";
+      tick.holding = true;
+      tick.reason = why.str();
+      break;
+    }
+    const RobotSample& s = state->sample;
+    if (layout_.is_shadower(peer)) {
+      const int j = peer - layout_.num_shadowees();
+      x_[layout_.r(j)] = s.r;
+      x_[layout_.theta(j)] = s.theta;
+    } else {
+      x_[layout_.p(peer)] = s.position.x();
+      x_[layout_.p(peer) + 1] = s.position.y();
+    }
+    if (is_shadower_ && peer == scenario.shadowers[U(shadower_index_)].chases) chased = state;
+  }
+
+  const Vec2 z = plant_->Position();
+  Vec2 command(0, 0);
+  if (!tick.holding) {
+    core::ControlInput input;
+    if (is_shadower_) {
+      const core::Shadower& me = scenario.shadowers[U(shadower_index_)];
+      const Vec2 d = z - me.focal_point;
+      x_[layout_.r(shadower_index_)] = d.norm();
+      x_[layout_.theta(shadower_index_)] = std::atan2(d.y(), d.x());
+    } else {
+      x_[layout_.p(robot_)] = z.x();
+      x_[layout_.p(robot_) + 1] = z.y();
+    }
+    if (!core::ShareInput(L_, robot_, x_, &ws_, &input)) {
+      tick.holding = true;
+      tick.reason = "state outside the domain D of L";
+    } else if (is_shadower_) {
+      const core::Shadower& me = scenario.shadowers[U(shadower_index_)];
+      const double r = x_[layout_.r(shadower_index_)];
+      const double theta = x_[layout_.theta(shadower_index_)];
+      // (1): ṙ = u_j · e(θ_j); the angle in the bearing form, at the end of the period.
+      const double r_next = r + input.u.dot(core::UnitVector(theta)) * dt_s;
+      const Vec2 p_next = chased->sample.position +
+                          chased->sample.velocity * (chased->age_s * time_scale_ + dt_s);
+      const Vec2 bearing = p_next - me.focal_point;
+      const Vec2 q_next =
+          me.focal_point + r_next * core::UnitVector(std::atan2(bearing.y(), bearing.x()));
+      command = (q_next - z) / dt_s;
+      last_input_ = input.u;
+    } else {
+      command = input.u;  // (1): ṗ_k = u_k
+      last_input_ = input.u;
+    }
+  }
+  if (tick.holding) last_input_.setZero();
+  plant_->Command(command, dt_s);
+  last_velocity_ = command;
+  ++step_;
+  tick.sample = Current(t_s);
+  return tick;
+}
+
+}  // namespace mocam::runtime
