@@ -1,5 +1,6 @@
 add_subdirectory(core)
 add_subdirectory(runtime)
+add_subdirectory(io)
 if(MOCAM_WITH_DDS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/dds/CMakeLists.txt)
   add_subdirectory(dds)
 endif()

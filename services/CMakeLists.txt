@@ -4,7 +4,7 @@
 file(GLOB MOCAM_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cc)
 add_executable(mocam ${MOCAM_CLI_SOURCES})
 target_include_directories(mocam PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(mocam PRIVATE mocam_core CLI11::CLI11 nlohmann_json::nlohmann_json mocam_warnings)
+target_link_libraries(mocam PRIVATE mocam_core mocam_io CLI11::CLI11 nlohmann_json::nlohmann_json mocam_warnings)
 if(TARGET mocam_services)
   target_link_libraries(mocam PRIVATE mocam_services)
 endif()

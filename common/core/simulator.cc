@@ -139,6 +139,8 @@ void RunDopri5(const Scenario& scenario, ClosedLoopSystem& system, RunLoop& loop
   if (!loop.Step(0.0, x)) return;
   std::size_t next_record = 1;
   StateVector x_record(x.size());
+  constexpr int kMaxDomainRetries = 30;  // 4^-30 ≈ 1e-18 of the step: D is not reachable
+  int domain_retries = 0;
   while (stepper.current_time() < opt.t_max_s) {
     // Do not step past t_max: shrink the last step.
     if (stepper.current_time() + stepper.current_time_step() > opt.t_max_s) {
@@ -146,20 +148,34 @@ void RunDopri5(const Scenario& scenario, ClosedLoopSystem& system, RunLoop& loop
                          opt.t_max_s - stepper.current_time());
     }
     const auto [t0, t1] = stepper.do_step(std::ref(system));
+    if (system.left_domain() && domain_retries < kMaxDomainRetries) {
+      // A stage of this step fell outside D, where the field is NaN. Odeint's error control
+      // does not see NaN (it rejects a step only when its error estimate is > 1), so it accepted
+      // the step: undo it and retry from t0 with a quarter of the step, as a rejected step would
+      // be. After kMaxDomainRetries in a row the run stops as having left D.
+      ++domain_retries;
+      const StateVector x0 = stepper.previous_state();
+      stepper.initialize(x0, t0, 0.25 * (t1 - t0));
+      system.ClearLeftDomain();
+      continue;
+    }
+    domain_retries = 0;
     ++result->steps;
-    // Dense output at the record instants inside the step.
-    for (double t_rec = static_cast<double>(next_record) * opt.record_interval_s;
-         t_rec < t1 && t_rec > t0; t_rec = static_cast<double>(++next_record) *
-                                          opt.record_interval_s) {
+    // Dense output at the record instants inside the step, (t0, t1). Every instant ≤ t0 was
+    // consumed by an earlier step, so the loop never stalls; an instant on t1 itself is recorded
+    // below from the step's own state, once, together with a final row.
+    double t_rec = static_cast<double>(next_record) * opt.record_interval_s;
+    for (; t_rec < t1; t_rec = static_cast<double>(++next_record) * opt.record_interval_s) {
       stepper.calc_state(t_rec, x_record);
       loop.Record(t_rec, x_record);
     }
+    const bool on_record_instant = t_rec == t1;
+    if (on_record_instant) ++next_record;
     const bool go_on = loop.Step(t1, stepper.current_state());
     if (result->left_domain) return;
-    if (!go_on || t1 >= opt.t_max_s) {
-      loop.Record(t1, stepper.current_state());
-      return;
-    }
+    const bool last = !go_on || t1 >= opt.t_max_s;
+    if (on_record_instant || last) loop.Record(t1, stepper.current_state());
+    if (last) return;
   }
 }
 

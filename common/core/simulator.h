@@ -29,6 +29,8 @@ class ClosedLoopSystem {
   const std::vector<Vec2>& input() const { return u_; }
   const std::vector<Vec2>& positions() const { return ws_.z; }
   bool left_domain() const { return left_domain_; }
+  /// Forgets an excursion outside D, for an integrator that undoes the step that made it.
+  void ClearLeftDomain() { left_domain_ = false; }
   std::size_t evaluations() const { return evaluations_; }
 
  private:

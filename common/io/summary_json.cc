@@ -1,0 +1,112 @@
+#include "common/io/summary_json.h"
+
+#include <fstream>
+#include <stdexcept>
+
+#include "common/io/io_error.h"
+
+namespace mocam::io {
+namespace {
+
+nlohmann::ordered_json OrNull(const std::optional<double>& value) {
+  return value ? nlohmann::ordered_json(*value) : nlohmann::ordered_json(nullptr);
+}
+
+nlohmann::ordered_json OrNull(const std::optional<std::size_t>& value) {
+  return value ? nlohmann::ordered_json(*value) : nlohmann::ordered_json(nullptr);
+}
+
+}  // namespace
+
+std::string IntegratorName(core::IntegratorKind kind) {
+  switch (kind) {
+    case core::IntegratorKind::kRk4:
+      return "rk4";
+    case core::IntegratorKind::kDopri5:
+      return "dopri5";
+  }
+  return "unknown";
+}
+
+RunMetadata SimulationMetadata(const core::Scenario& scenario,
+                               const core::SimulationResult& result) {
+  RunMetadata m;
+  m.producer = "simulate";
+  m.stop_reason = result.stop_reason;
+  m.left_domain = result.left_domain;
+  m.integration = scenario.integration;
+  m.steps = result.steps;
+  m.evaluations = result.evaluations;
+  m.measured_at = "integration steps";
+  return m;
+}
+
+nlohmann::ordered_json SummaryJson(const core::RunSummary& summary, const core::Scenario& scenario,
+                                   const RunMetadata& metadata) {
+  if (summary.arrival_time.size() != scenario.shadowees.size() ||
+      summary.capture_time.size() != scenario.shadowers.size()) {
+    throw std::invalid_argument("SummaryJson: the RunSummary is not one of scenario " +
+                                scenario.name);
+  }
+  const core::IntegrationOptions& o = metadata.integration;
+  nlohmann::ordered_json j;
+  j["format_version"] = kSummaryFormatVersion;
+  j["scenario"] = scenario.name;
+  j["producer"] = metadata.producer;
+  j["converged"] = summary.converged;
+  j["stop_reason"] = metadata.stop_reason;
+  j["left_domain"] = metadata.left_domain;
+  j["t_end"] = summary.t_end;
+  j["final_L"] = summary.final_L;
+  j["L_monotone"] = summary.L_monotone;
+  j["L_monotone_tolerance"] = summary.L_monotone_tolerance;
+  j["max_L_increase"] = summary.max_L_increase;
+  j["max_ccl_deviation"] = summary.max_ccl_deviation;
+  j["min_obstacle_clearance"] = OrNull(summary.min_obstacle_clearance);
+  j["min_robot_clearance"] = OrNull(summary.min_robot_clearance);
+  j["capture_radius"] = scenario.capture_radius;
+  j["integrator"] = {
+      {"method", IntegratorName(o.method)},
+      {"step", o.step_s},
+      {"t_max", o.t_max_s},
+      {"record_interval", o.record_interval_s},
+      {"abs_tol", o.abs_tol},
+      {"rel_tol", o.rel_tol},
+      {"stop_when_converged", o.stop_when_converged},
+  };
+  j["steps"] = OrNull(metadata.steps);
+  j["evaluations"] = OrNull(metadata.evaluations);
+  j["instants"] = summary.instants;
+  j["measured_at"] = metadata.measured_at;
+  nlohmann::ordered_json robots = nlohmann::ordered_json::array();
+  for (std::size_t k = 0; k < scenario.shadowees.size(); ++k) {
+    const core::Shadowee& se = scenario.shadowees[k];
+    robots.push_back({{"id", se.id},
+                      {"role", "shadowee"},
+                      {"target_radius", se.target_radius},
+                      {"arrival_time", OrNull(summary.arrival_time[k])}});
+  }
+  for (std::size_t n = 0; n < scenario.shadowers.size(); ++n) {
+    const core::Shadower& sh = scenario.shadowers[n];
+    const auto chased = static_cast<std::size_t>(sh.chases);
+    robots.push_back({{"id", sh.id},
+                      {"role", "shadower"},
+                      {"chases", chased < scenario.shadowees.size()
+                                     ? nlohmann::ordered_json(scenario.shadowees[chased].id)
+                                     : nlohmann::ordered_json(nullptr)},
+                      {"capture_time", OrNull(summary.capture_time[n])}});
+  }
+  j["robots"] = std::move(robots);
+  return j;
+}
+
+void WriteJsonFile(const std::string& path, const nlohmann::ordered_json& document) {
+  std::ofstream out(path, std::ios::out | std::ios::trunc | std::ios::binary);
+  if (!out.is_open()) throw IoError(path + ": cannot create the file");
+  // Non-finite numbers (impossible in a RunSummary of a run inside D) would become null.
+  out << document.dump(2) << '\n';
+  out.flush();
+  if (!out) throw IoError(path + ": cannot write the file");
+}
+
+}  // namespace mocam::io

@@ -1,0 +1,147 @@
+# Runs `mocam simulate` / `mocam plot` and checks exit statuses and the run directory.
+#   cmake -DMOCAM=<binary> -DCASE=<case> -DWORK=<scratch dir> [-DFILE=<scenario>]
+#         [-DARGS=<arg>|<arg>...] [-DEXPECTED=<substring>] -P simulate_check.cmake
+# Cases:
+#   converges      simulate FILE: status 0, every output file, summary.json "converged": true;
+#                  then `mocam plot` redraws the figures from the directory alone: status 0
+#   not_converged  simulate FILE ARGS (a short --t-max): status 1, converged false, files written
+#   bad_option     simulate FILE ARGS (@OUT@ in ARGS stands for the run directory, @FILE@ for
+#                  FILE): status 2, stderr contains EXPECTED, no run directory made
+#   no_plot        simulate FILE --no-plot --quiet: status 0, trace and summary, no figures,
+#                  nothing on stdout
+#   no_gnuplot     simulate with a PATH without gnuplot: status 0, a warning, no PNG; then
+#                  `mocam plot`: status 1
+#   plot_bad_dir   plot of a directory without a run: status 2
+cmake_minimum_required(VERSION 3.25)
+
+foreach(var MOCAM CASE WORK)
+  if(NOT ${var})
+    message(FATAL_ERROR "${var} is not set")
+  endif()
+endforeach()
+string(REPLACE "|" ";" ARGS "${ARGS}")
+file(REMOVE_RECURSE ${WORK})
+set(OUT ${WORK}/run)
+
+# Runs mocam with the given arguments; sets status, out, err and report in the caller.
+macro(run_mocam)
+  execute_process(COMMAND ${MOCAM} ${ARGN} RESULT_VARIABLE status OUTPUT_VARIABLE out
+                  ERROR_VARIABLE err)
+  # RESULT_VARIABLE holds the exit status, or a text such as "Segmentation fault" for a signal.
+  string(JOIN " " cmdline ${ARGN})
+  set(report "mocam ${cmdline}\nstatus: '${status}'\nstdout:\n${out}\nstderr:\n${err}")
+endmacro()
+
+function(expect_status expected)
+  if(NOT status STREQUAL "${expected}")
+    message(FATAL_ERROR "expected exit status ${expected}\n${report}")
+  endif()
+  if(err MATCHES "internal error")
+    message(FATAL_ERROR "an internal error is a bug\n${report}")
+  endif()
+endfunction()
+
+function(expect_files)
+  foreach(name ${ARGN})
+    if(NOT EXISTS ${OUT}/${name})
+      message(FATAL_ERROR "${OUT}/${name} was not written\n${report}")
+    endif()
+  endforeach()
+endfunction()
+
+function(expect_no_files)
+  foreach(name ${ARGN})
+    if(EXISTS ${OUT}/${name})
+      message(FATAL_ERROR "${OUT}/${name} should not exist\n${report}")
+    endif()
+  endforeach()
+endfunction()
+
+# summary.json "converged" must be `expected` (ON or OFF).
+function(expect_converged expected)
+  file(READ ${OUT}/summary.json json)
+  string(JSON converged ERROR_VARIABLE json_error GET "${json}" converged)
+  if(json_error OR NOT converged STREQUAL "${expected}")
+    message(FATAL_ERROR "summary.json: converged is '${converged}', expected ${expected} "
+                        "${json_error}\n${json}")
+  endif()
+endfunction()
+
+function(expect_png name)
+  file(READ ${OUT}/${name} magic LIMIT 8 HEX)
+  if(NOT magic STREQUAL "89504e470d0a1a0a")
+    message(FATAL_ERROR "${OUT}/${name} is not a PNG file (starts with ${magic})")
+  endif()
+endfunction()
+
+set(outputs scenario.yaml trace.csv summary.json)
+set(figures figures.gp paths.png lyapunov.png)
+
+if(CASE STREQUAL "converges")
+  run_mocam(simulate ${FILE} --out ${OUT})
+  expect_status(0)
+  expect_files(${outputs} ${figures})
+  expect_converged(ON)
+  expect_png(paths.png)
+  expect_png(lyapunov.png)
+  foreach(line "converged" "final L" "L monotone" "max CCL deviation" "files:")
+    if(NOT out MATCHES "${line}")
+      message(FATAL_ERROR "the closing summary lacks '${line}'\n${report}")
+    endif()
+  endforeach()
+  file(REMOVE ${OUT}/paths.png ${OUT}/lyapunov.png ${OUT}/figures.gp)
+  run_mocam(plot ${OUT})
+  expect_status(0)
+  expect_files(${figures})
+  expect_png(paths.png)
+  expect_png(lyapunov.png)
+elseif(CASE STREQUAL "not_converged")
+  run_mocam(simulate ${FILE} --out ${OUT} --no-plot ${ARGS})
+  expect_status(1)
+  expect_files(${outputs})
+  expect_converged(OFF)
+elseif(CASE STREQUAL "bad_option")
+  string(REPLACE "@OUT@" "${OUT}" ARGS "${ARGS}")
+  string(REPLACE "@FILE@" "${FILE}" ARGS "${ARGS}")
+  run_mocam(simulate ${FILE} ${ARGS})
+  expect_status(2)
+  string(FIND "${err}" "${EXPECTED}" at)
+  if(at EQUAL -1)
+    message(FATAL_ERROR "stderr does not contain '${EXPECTED}'\n${report}")
+  endif()
+  if(EXISTS ${OUT})
+    message(FATAL_ERROR "a rejected command line must not create ${OUT}\n${report}")
+  endif()
+elseif(CASE STREQUAL "no_plot")
+  run_mocam(simulate ${FILE} --out ${OUT} --no-plot --quiet)
+  expect_status(0)
+  expect_files(${outputs})
+  expect_no_files(${figures})
+  if(NOT out STREQUAL "")
+    message(FATAL_ERROR "--quiet must print nothing on stdout\n${report}")
+  endif()
+elseif(CASE STREQUAL "no_gnuplot")
+  file(MAKE_DIRECTORY ${WORK}/empty-path)
+  set(ENV{PATH} ${WORK}/empty-path)
+  run_mocam(simulate ${FILE} --out ${OUT})
+  expect_status(0)
+  expect_files(${outputs} figures.gp)
+  expect_no_files(paths.png lyapunov.png)
+  if(NOT err MATCHES "warning: gnuplot not found")
+    message(FATAL_ERROR "expected a warning about the missing gnuplot\n${report}")
+  endif()
+  run_mocam(plot ${OUT})
+  expect_status(1)
+  if(NOT err MATCHES "gnuplot not found")
+    message(FATAL_ERROR "expected an error about the missing gnuplot\n${report}")
+  endif()
+elseif(CASE STREQUAL "plot_bad_dir")
+  file(MAKE_DIRECTORY ${OUT})
+  run_mocam(plot ${OUT})
+  expect_status(2)
+  run_mocam(plot ${WORK}/does-not-exist)
+  expect_status(2)
+else()
+  message(FATAL_ERROR "unknown CASE '${CASE}'")
+endif()
+file(REMOVE_RECURSE ${WORK})

@@ -1,0 +1,19 @@
+# expect: :17:9: obstacles[1].id = rock: duplicate obstacle id, already used by obstacles[0]
+version: 1
+name: bad-example
+shadowees:
+  - id: prey
+    position: [25, 0]
+    target: [20, 25]
+shadowers:
+  - id: hunter
+    focal_point: [0, 0]
+    chases: prey
+    r: 10
+obstacles:
+  - id: rock
+    center: [10, 17]
+    radius: 2
+  - id: rock
+    center: [-10, 17]
+    radius: 2

@@ -1,0 +1,4 @@
+# expect: shadowees = []: must list at least one shadowee
+version: 1
+name: bad-example
+shadowees: []

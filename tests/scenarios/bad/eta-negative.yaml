@@ -1,0 +1,13 @@
+# expect: :4:6: eta = -0.5: must be >= 0
+version: 1
+name: bad-example
+eta: -0.5
+shadowees:
+  - id: prey
+    position: [25, 0]
+    target: [20, 25]
+shadowers:
+  - id: hunter
+    focal_point: [0, 0]
+    chases: prey
+    r: 10

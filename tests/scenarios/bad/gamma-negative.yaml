@@ -1,0 +1,13 @@
+# expect: shadowers[0].gains.gamma = -0.1: must be > 0
+version: 1
+name: bad-example
+shadowees:
+  - id: prey
+    position: [25, 0]
+    target: [20, 25]
+shadowers:
+  - id: hunter
+    focal_point: [0, 0]
+    chases: prey
+    r: 10
+    gains: {gamma: -0.1}

@@ -1,0 +1,15 @@
+# expect: obstacles[0].radius: required key is missing
+version: 1
+name: bad-example
+shadowees:
+  - id: prey
+    position: [25, 0]
+    target: [20, 25]
+shadowers:
+  - id: hunter
+    focal_point: [0, 0]
+    chases: prey
+    r: 10
+obstacles:
+  - id: rock
+    center: [10, 17]

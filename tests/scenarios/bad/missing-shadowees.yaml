@@ -1,0 +1,3 @@
+# expect: shadowees: required key is missing
+version: 1
+name: bad-example

@@ -1,0 +1,3 @@
+# expect: :2:1: not valid YAML
+@ÿþ}{][ ‰PNG
+

@@ -1,0 +1,16 @@
+# expect: obstacles[0].radius = -2: must be >= 0
+version: 1
+name: bad-example
+shadowees:
+  - id: prey
+    position: [25, 0]
+    target: [20, 25]
+shadowers:
+  - id: hunter
+    focal_point: [0, 0]
+    chases: prey
+    r: 10
+obstacles:
+  - id: rock
+    center: [10, 17]
+    radius: -2

@@ -1,0 +1,12 @@
+# expect: :12:8: shadowers[0].r = 0: must be > 0
+version: 1
+name: bad-example
+shadowees:
+  - id: prey
+    position: [25, 0]
+    target: [20, 25]
+shadowers:
+  - id: hunter
+    focal_point: [0, 0]
+    chases: prey
+    r: 0

@@ -1,0 +1,15 @@
+# expect: integration.rel_tol = 0: must be > 0
+version: 1
+name: bad-example
+shadowees:
+  - id: prey
+    position: [25, 0]
+    target: [20, 25]
+shadowers:
+  - id: hunter
+    focal_point: [0, 0]
+    chases: prey
+    r: 10
+integration:
+  method: dopri5
+  rel_tol: 0

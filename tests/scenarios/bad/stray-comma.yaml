@@ -1,0 +1,2 @@
+# expect: :2:1: not valid YAML: unexpected ',' where a value should start
+,

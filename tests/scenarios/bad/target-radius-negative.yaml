@@ -1,0 +1,13 @@
+# expect: shadowees[0].target_radius = -1: must be >= 0
+version: 1
+name: bad-example
+shadowees:
+  - id: prey
+    position: [25, 0]
+    target: [20, 25]
+    target_radius: -1
+shadowers:
+  - id: hunter
+    focal_point: [0, 0]
+    chases: prey
+    r: 10

@@ -1,0 +1,12 @@
+# expect: shadowers[0].r = "10": must be a number, not a quoted string
+version: 1
+name: bad-example
+shadowees:
+  - id: prey
+    position: [25, 0]
+    target: [20, 25]
+shadowers:
+  - id: hunter
+    focal_point: [0, 0]
+    chases: prey
+    r: "10"

@@ -1,0 +1,12 @@
+# expect: :6:15: shadowees[0].position = 25: must be a list [x, y] of 2 numbers, not a scalar
+version: 1
+name: bad-example
+shadowees:
+  - id: prey
+    position: 25
+    target: [20, 25]
+shadowers:
+  - id: hunter
+    focal_point: [0, 0]
+    chases: prey
+    r: 10

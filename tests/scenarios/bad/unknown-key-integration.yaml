@@ -1,0 +1,15 @@
+# expect: integration.dt: unknown key; allowed keys here: method, step, t_max
+version: 1
+name: bad-example
+shadowees:
+  - id: prey
+    position: [25, 0]
+    target: [20, 25]
+shadowers:
+  - id: hunter
+    focal_point: [0, 0]
+    chases: prey
+    r: 10
+integration:
+  method: rk4
+  dt: 0.01

@@ -1,0 +1,654 @@
+// Tests of the strict scenario loader, the semantic validation and the scenario files.
+// Runs with the repository root as working directory (mocam_add_test).
+
+#include "common/core/scenario_loader.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace mocam::core {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr double kPi = 3.14159265358979323846;
+
+const char* const kBadDir = "tests/scenarios/bad";
+const char* const kDeployDir = "deploy/scenarios";
+
+std::vector<std::string> YamlFilesIn(const std::string& dir) {
+  std::vector<std::string> files;
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(dir, ec)) {
+    if (entry.is_regular_file() && entry.path().extension() == ".yaml") {
+      files.push_back(entry.path().generic_string());
+    }
+  }
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+std::string ReadAll(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+/// The substring after "# expect: " on the first line of a catalogue file.
+std::string ExpectedSubstring(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string first;
+  std::getline(in, first);
+  const std::string prefix = "# expect: ";
+  if (first.rfind(prefix, 0) != 0) return "";
+  return first.substr(prefix.size());
+}
+
+/// Loads `text` and returns the ScenarioError it must raise; fails the test if it raises none or
+/// anything else.
+ScenarioError LoadError(const std::string& text, const std::string& source = "test.yaml") {
+  try {
+    LoadScenarioString(text, source);
+  } catch (const ScenarioError& e) {
+    return e;
+  } catch (const std::exception& e) {
+    ADD_FAILURE() << "not a ScenarioError: " << e.what();
+    return ScenarioError({}, "", "", "wrong exception");
+  }
+  ADD_FAILURE() << "accepted:\n" << text;
+  return ScenarioError({}, "", "", "accepted");
+}
+
+ScenarioError ValidateError(const Scenario& s) {
+  try {
+    ValidateScenario(s);
+  } catch (const ScenarioError& e) {
+    return e;
+  }
+  ADD_FAILURE() << "ValidateScenario accepted the scenario";
+  return ScenarioError({}, "", "", "accepted");
+}
+
+// One shadowee and one shadower, the paper's scenario 1 without the optional keys.
+const char* const kMinimal = R"(version: 1
+name: minimal
+shadowees:
+  - id: prey
+    position: [25, 0]
+    target: [20, 25]
+shadowers:
+  - id: hunter
+    focal_point: [0, 0]
+    chases: prey
+    r: 10
+)";
+
+// ---------------------------------------------------------------------------------------------
+// The bad-file catalogue: every file is rejected with the message its first line announces.
+
+class BadScenarioFileTest : public testing::TestWithParam<std::string> {};
+
+TEST_P(BadScenarioFileTest, RejectedWithExpectedMessageAndLocation) {
+  const std::string path = GetParam();
+  const std::string expected = ExpectedSubstring(path);
+  ASSERT_FALSE(expected.empty()) << path << ": first line must be '# expect: <substring>'";
+  try {
+    LoadScenarioFile(path);
+    FAIL() << path << " was accepted";
+  } catch (const ScenarioError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find(expected), std::string::npos)
+        << path << "\n  message:  " << what << "\n  expected: " << expected;
+    EXPECT_EQ(e.where().file, path);
+    EXPECT_GT(e.where().line, 0) << what;
+    EXPECT_GT(e.where().column, 0) << what;
+    EXPECT_EQ(what.rfind(path + ":" + std::to_string(e.where().line) + ":", 0), 0u) << what;
+  } catch (const std::exception& e) {
+    FAIL() << path << ": not a ScenarioError: " << e.what();
+  }
+}
+
+std::string TestNameOf(const testing::TestParamInfo<std::string>& info) {
+  std::string name = fs::path(info.param).stem().string();
+  for (char& c : name) {
+    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+  }
+  return name;
+}
+
+INSTANTIATE_TEST_SUITE_P(Catalogue, BadScenarioFileTest, testing::ValuesIn(YamlFilesIn(kBadDir)),
+                         TestNameOf);
+
+TEST(BadScenarioCatalogueTest, HasAtLeast35Files) {
+  EXPECT_GE(YamlFilesIn(kBadDir).size(), 35u) << "run from the repository root";
+}
+
+// ---------------------------------------------------------------------------------------------
+// The deployed scenario files.
+
+TEST(DeployScenariosTest, EveryFileValidates) {
+  const std::vector<std::string> files = YamlFilesIn(kDeployDir);
+  ASSERT_GE(files.size(), 4u) << "run from the repository root";
+  for (const std::string& path : files) {
+    SCOPED_TRACE(path);
+    Scenario s;
+    ASSERT_NO_THROW(s = LoadScenarioFile(path));
+    EXPECT_EQ(s.source, path);
+    // By convention a deployed scenario is named after its file.
+    EXPECT_EQ(s.name, fs::path(path).stem().string());
+    EXPECT_FALSE(s.description.empty());
+    EXPECT_EQ(DescribeScenario(s).rfind(s.name + ": ", 0), 0u);
+    // The same scenario passes the location-free validation used for network input.
+    EXPECT_NO_THROW(ValidateScenario(s));
+  }
+}
+
+TEST(DeployScenariosTest, MultiRobotFilesHaveTheRequiredSize) {
+  const Scenario two = LoadScenarioFile("deploy/scenarios/two-prey-three-hunters.yaml");
+  EXPECT_EQ(two.num_shadowees(), 2);
+  EXPECT_EQ(two.num_shadowers(), 3);
+  int chasing_first = 0;
+  for (const Shadower& h : two.shadowers) chasing_first += h.chases == 0 ? 1 : 0;
+  EXPECT_EQ(chasing_first, 2);
+  EXPECT_NE(two.shadowers[0].focal_point, two.shadowers[1].focal_point);
+
+  const Scenario eight = LoadScenarioFile("deploy/scenarios/eight-robots-obstacles.yaml");
+  EXPECT_GE(eight.num_robots(), 8);
+  EXPECT_GE(eight.obstacles.size(), 3u);
+}
+
+TEST(DeployScenariosTest, PaperScenario1IsThePapers) {
+  const Scenario s = LoadScenarioFile("deploy/scenarios/paper-scenario-1.yaml");
+  ASSERT_EQ(s.num_shadowees(), 1);
+  ASSERT_EQ(s.num_shadowers(), 1);
+  EXPECT_TRUE(s.obstacles.empty());
+  const Shadowee& e = s.shadowees[0];
+  const Shadower& h = s.shadowers[0];
+  // Section VII A: x(0) = (25, 0, 10, 0), target (20, 25), f = (0, 0), δj = 10, α1 = α2 = 1, γ =
+  // 0.1.
+  EXPECT_EQ(e.initial_position, Vec2(25, 0));
+  EXPECT_EQ(e.target, Vec2(20, 25));
+  EXPECT_EQ(h.focal_point, Vec2(0, 0));
+  EXPECT_EQ(h.chases, 0);
+  EXPECT_EQ(h.initial_r, 10.0);
+  EXPECT_EQ(h.initial_theta, 0.0);
+  EXPECT_EQ(e.gains.alpha, 1.0);
+  EXPECT_EQ(h.gains.alpha, 1.0);
+  EXPECT_EQ(h.gains.gamma, 0.1);
+  EXPECT_EQ(e.gains.delta, Vec2(10, 10));
+  EXPECT_EQ(h.gains.delta, Vec2(10, 10));
+  // Our choices.
+  EXPECT_EQ(e.target_radius, 0.5);
+  EXPECT_EQ(s.capture_radius, 0.5);
+  EXPECT_EQ(s.integration.method, IntegratorKind::kRk4);
+  EXPECT_EQ(s.integration.step_s, 0.01);
+  EXPECT_EQ(s.integration.t_max_s, 200.0);
+  EXPECT_EQ(s.integration.record_interval_s, 0.1);
+  EXPECT_EQ(DescribeScenario(s),
+            "paper-scenario-1: 1 shadowee, 1 shadower, 0 obstacles; rk4 h=0.01 s, t_max=200 s");
+}
+
+TEST(DeployScenariosTest, PaperScenario2IsThePapers) {
+  const Scenario s = LoadScenarioFile("deploy/scenarios/paper-scenario-2.yaml");
+  ASSERT_EQ(s.num_shadowees(), 1);
+  ASSERT_EQ(s.num_shadowers(), 1);
+  ASSERT_EQ(s.obstacles.size(), 1u);
+  // Figure 5: x(0) = (0, 25, 10, π/2), target (25, 5); obstacle (10, 17), radius 2.
+  EXPECT_EQ(s.shadowees[0].initial_position, Vec2(0, 25));
+  EXPECT_EQ(s.shadowees[0].target, Vec2(25, 5));
+  EXPECT_EQ(s.shadowers[0].initial_r, 10.0);
+  EXPECT_EQ(s.shadowers[0].initial_theta, kPi / 2);
+  EXPECT_EQ(s.obstacles[0].center, Vec2(10, 17));
+  EXPECT_EQ(s.obstacles[0].radius, 2.0);
+  // MATH.md A: β = 1 for every obstacle term.
+  EXPECT_EQ(s.shadowees[0].gains.beta, 1.0);
+  EXPECT_EQ(s.shadowers[0].gains.beta, 1.0);
+  EXPECT_NE(s.description.find("beta = 1"), std::string::npos);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Defaults, overrides and computed values.
+
+TEST(ScenarioLoaderTest, BuiltInDefaultsWhenNothingIsGiven) {
+  const Scenario s = LoadScenarioString(kMinimal, "minimal.yaml");
+  const Gains paper;
+  EXPECT_EQ(s.eta, 1.0);
+  EXPECT_EQ(s.capture_radius, 0.5);
+  EXPECT_EQ(s.description, "");
+  EXPECT_EQ(s.source, "minimal.yaml");
+  for (const Gains& g : {s.shadowees[0].gains, s.shadowers[0].gains}) {
+    EXPECT_EQ(g.alpha, paper.alpha);
+    EXPECT_EQ(g.beta, paper.beta);
+    EXPECT_EQ(g.gamma, paper.gamma);
+    EXPECT_EQ(g.delta, paper.delta);
+  }
+  EXPECT_EQ(s.shadowees[0].target_radius, 0.5);
+  EXPECT_EQ(s.shadowees[0].safety_radius, 0.0);
+  EXPECT_EQ(s.shadowers[0].safety_radius, 0.0);
+  EXPECT_FALSE(s.shadowees[0].max_speed.has_value());
+  EXPECT_FALSE(s.shadowers[0].max_speed.has_value());
+  const IntegrationOptions built_in;
+  EXPECT_EQ(s.integration.method, built_in.method);
+  EXPECT_EQ(s.integration.step_s, built_in.step_s);
+  EXPECT_EQ(s.integration.t_max_s, built_in.t_max_s);
+  EXPECT_EQ(s.integration.record_interval_s, built_in.record_interval_s);
+  EXPECT_EQ(s.integration.abs_tol, built_in.abs_tol);
+  EXPECT_EQ(s.integration.rel_tol, built_in.rel_tol);
+  EXPECT_EQ(s.integration.stop_when_converged, built_in.stop_when_converged);
+}
+
+TEST(ScenarioLoaderTest, DefaultsBlockAppliesAndRobotsOverridePartially) {
+  const std::string text = std::string(kMinimal) + R"(defaults:
+  gains: {alpha: 2, beta: 3, gamma: 0.5, delta: [4, 5]}
+  safety_radius: 0.25
+  target_radius: 1.5
+  max_speed: 2
+)";
+  const Scenario s = LoadScenarioString(text, "defaults.yaml");
+  const Shadowee& e = s.shadowees[0];
+  const Shadower& h = s.shadowers[0];
+  EXPECT_EQ(e.gains.alpha, 2.0);
+  EXPECT_EQ(e.gains.beta, 3.0);
+  EXPECT_EQ(e.gains.delta, Vec2(4, 5));
+  EXPECT_EQ(h.gains.gamma, 0.5);
+  EXPECT_EQ(e.target_radius, 1.5);
+  EXPECT_EQ(e.safety_radius, 0.25);
+  EXPECT_EQ(h.safety_radius, 0.25);
+  ASSERT_TRUE(e.max_speed.has_value());
+  EXPECT_EQ(*e.max_speed, 2.0);
+  ASSERT_TRUE(h.max_speed.has_value());
+  EXPECT_EQ(*h.max_speed, 2.0);
+
+  // A robot's own partial gains replace only the keys it names.
+  std::string overriding = text;
+  overriding.replace(
+      overriding.find("    r: 10\n"), 10,
+      "    r: 10\n    gains: {alpha: 7}\n    safety_radius: 0.5\n    max_speed: 3\n");
+  const Scenario o = LoadScenarioString(overriding, "override.yaml");
+  const Shadower& ho = o.shadowers[0];
+  EXPECT_EQ(ho.gains.alpha, 7.0);
+  EXPECT_EQ(ho.gains.beta, 3.0);
+  EXPECT_EQ(ho.gains.gamma, 0.5);
+  EXPECT_EQ(ho.gains.delta, Vec2(4, 5));
+  EXPECT_EQ(ho.safety_radius, 0.5);
+  EXPECT_EQ(*ho.max_speed, 3.0);
+  EXPECT_EQ(o.shadowees[0].gains.alpha, 2.0);  // the shadowee keeps the defaults
+}
+
+TEST(ScenarioLoaderTest, DeltaIsAScalarOrAPair) {
+  std::string scalar = kMinimal;
+  scalar.replace(scalar.find("    r: 10\n"), 10, "    r: 10\n    gains: {delta: 3.5}\n");
+  EXPECT_EQ(LoadScenarioString(scalar, "").shadowers[0].gains.delta, Vec2(3.5, 3.5));
+
+  std::string pair = kMinimal;
+  pair.replace(pair.find("    r: 10\n"), 10, "    r: 10\n    gains: {delta: [3, 8]}\n");
+  EXPECT_EQ(LoadScenarioString(pair, "").shadowers[0].gains.delta, Vec2(3, 8));
+}
+
+TEST(ScenarioLoaderTest, ThetaAbsentIsTheBearingOfTheShadoweeFromTheFocalPoint) {
+  std::string text = kMinimal;
+  text.replace(text.find("focal_point: [0, 0]"), 19, "focal_point: [1, 2]");
+  text.replace(text.find("position: [25, 0]"), 17, "position: [-3, 7]");
+  const Scenario s = LoadScenarioString(text, "");
+  EXPECT_DOUBLE_EQ(s.shadowers[0].initial_theta, std::atan2(7.0 - 2.0, -3.0 - 1.0));
+  // The shadower then sits on its CCL: q − f is parallel to p − f.
+  const Vec2 q = s.shadowers[0].focal_point +
+                 s.shadowers[0].initial_r * UnitVector(s.shadowers[0].initial_theta);
+  const Vec2 u = q - s.shadowers[0].focal_point;
+  const Vec2 w = s.shadowees[0].initial_position - s.shadowers[0].focal_point;
+  EXPECT_NEAR(u.x() * w.y() - u.y() * w.x(), 0.0, 1e-12);
+}
+
+TEST(ScenarioLoaderTest, ThetaPresentMustEqualTheBearingModTwoPi) {
+  auto with_theta = [](const std::string& theta) {
+    std::string text = kMinimal;
+    text.replace(text.find("    r: 10\n"), 10, "    r: 10\n    theta: " + theta + "\n");
+    return text;
+  };
+  // Bearing of (25, 0) from (0, 0) is 0.
+  EXPECT_NO_THROW(LoadScenarioString(with_theta("0"), ""));
+  EXPECT_NO_THROW(LoadScenarioString(with_theta("6.283185307179586"), ""));   // 2π
+  EXPECT_NO_THROW(LoadScenarioString(with_theta("-6.283185307179586"), ""));  // −2π
+  EXPECT_NO_THROW(LoadScenarioString(with_theta("1e-10"), ""));               // within 1e-9
+  const ScenarioError off = LoadError(with_theta("1e-8"));
+  EXPECT_EQ(off.key_path(), "shadowers[0].theta");
+  EXPECT_EQ(off.value(), "1e-08");  // ValidateScenario formats the value it checked
+  EXPECT_NE(off.rule().find("not on its camouflage constraint line"), std::string::npos);
+  EXPECT_NE(off.rule().find("bearing 0 rad"), std::string::npos);
+  EXPECT_EQ(off.where().line, 12);
+  const ScenarioError opposite = LoadError(with_theta("3.141592653589793"));
+  EXPECT_EQ(opposite.key_path(), "shadowers[0].theta");
+}
+
+TEST(ScenarioLoaderTest, ObstacleIdsAreSeparateFromRobotIds) {
+  const std::string text = std::string(kMinimal) + R"(obstacles:
+  - id: prey
+    center: [-10, -10]
+    radius: 1
+)";
+  EXPECT_NO_THROW(LoadScenarioString(text, ""));
+}
+
+TEST(ScenarioLoaderTest, IdLengthLimitIs63) {
+  std::string ok = kMinimal;
+  ok.replace(ok.find("id: hunter"), 10, "id: h" + std::string(62, 'x'));
+  EXPECT_NO_THROW(LoadScenarioString(ok, ""));
+  std::string too_long = kMinimal;
+  too_long.replace(too_long.find("id: hunter"), 10, "id: h" + std::string(63, 'x'));
+  EXPECT_EQ(LoadError(too_long).key_path(), "shadowers[0].id");
+}
+
+TEST(ScenarioLoaderTest, ExcludedPairsMayCoincide) {
+  // Two shadowers of the same shadowee, and a shadower on its own shadowee, are not avoiding pairs
+  // (MATH.md B): they may start and end at the same point whatever their safety radii.
+  const std::string text = R"(version: 1
+name: excluded-pairs
+defaults: {safety_radius: 1}
+shadowees:
+  - {id: prey, position: [25, 0], target: [20, 25]}
+shadowers:
+  - {id: h1, focal_point: [0, 0], chases: prey, r: 10}
+  - {id: h2, focal_point: [0, 0], chases: prey, r: 10}
+  - {id: h3, focal_point: [0, 0], chases: prey, r: 25}
+)";
+  EXPECT_NO_THROW(LoadScenarioString(text, ""));
+}
+
+TEST(ScenarioLoaderTest, ShadowersOfDifferentShadoweesMustNotOverlap) {
+  // ha starts at q = (0, 0) + 10 e(0) = (10, 0); hb on the vertical ray from (10, −15) towards b,
+  // at q = (10, −15 + r). Safety radii 0.5: they overlap when less than 1 m apart.
+  const std::string apart = R"(version: 1
+name: overlap
+defaults: {safety_radius: 0.5}
+shadowees:
+  - {id: a, position: [25, 0], target: [20, 25]}
+  - {id: b, position: [10, 25], target: [-20, 25]}
+shadowers:
+  - {id: ha, focal_point: [0, 0], chases: a, r: 10}
+  - {id: hb, focal_point: [10, -15], chases: b, r: 10}
+)";
+  EXPECT_NO_THROW(LoadScenarioString(apart, ""));  // 5 m apart
+  std::string same_point = apart;
+  same_point.replace(same_point.find("chases: b, r: 10"), 16, "chases: b, r: 14.5");
+  const ScenarioError e = LoadError(same_point);
+  EXPECT_EQ(e.key_path(), "shadowers[1].r");
+  EXPECT_EQ(e.value(), "14.5");
+  EXPECT_NE(e.rule().find("overlaps shadowers[0] 'ha' at the start"), std::string::npos)
+      << e.what();
+  EXPECT_EQ(e.where().line, 9);
+}
+
+TEST(ScenarioLoaderTest, ShadowersMayBeAbsentOrEmpty) {
+  const char* const text = R"(version: 1
+name: lone-prey
+shadowees:
+  - {id: prey, position: [25, 0], target: [20, 25]}
+)";
+  EXPECT_EQ(LoadScenarioString(text, "").num_shadowers(), 0);
+  EXPECT_EQ(
+      LoadScenarioString(std::string(text) + "shadowers: []\nobstacles: []\n", "").num_shadowers(),
+      0);
+}
+
+TEST(ScenarioLoaderTest, IntegrationBlock) {
+  const std::string text = std::string(kMinimal) + R"(integration:
+  method: dopri5
+  step: 0.001
+  t_max: 50
+  record_interval: 0.05
+  abs_tol: 1.0e-9
+  rel_tol: 1.0e-8
+  stop_when_converged: false
+)";
+  const Scenario s = LoadScenarioString(text, "");
+  EXPECT_EQ(s.integration.method, IntegratorKind::kDopri5);
+  EXPECT_EQ(s.integration.step_s, 0.001);
+  EXPECT_EQ(s.integration.t_max_s, 50.0);
+  EXPECT_EQ(s.integration.record_interval_s, 0.05);
+  EXPECT_EQ(s.integration.abs_tol, 1e-9);
+  EXPECT_EQ(s.integration.rel_tol, 1e-8);
+  EXPECT_FALSE(s.integration.stop_when_converged);
+  EXPECT_EQ(DescribeScenario(s),
+            "minimal: 1 shadowee, 1 shadower, 0 obstacles; dopri5 h0=0.001 s, abs_tol=1e-09, "
+            "rel_tol=1e-08, t_max=50 s");
+}
+
+TEST(ScenarioLoaderTest, FlowStyleAndKeyOrderDoNotMatter) {
+  const char* const text =
+      "{shadowers: [{r: 10, chases: prey, focal_point: [0, 0], id: hunter}], name: flow, "
+      "shadowees: [{target: [20, 25], id: prey, position: [25, 0]}], version: 1}";
+  const Scenario s = LoadScenarioString(text, "");
+  EXPECT_EQ(s.name, "flow");
+  EXPECT_EQ(s.shadowers[0].chases, 0);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Locations.
+
+TEST(ScenarioLoaderTest, SemanticErrorsCarryTheLineOfTheOffendingKey) {
+  std::string text = kMinimal;
+  text.replace(text.find("id: hunter"), 10, "id: prey");
+  const ScenarioError e = LoadError(text, "dup.yaml");
+  EXPECT_EQ(e.key_path(), "shadowers[0].id");
+  EXPECT_EQ(e.value(), "prey");
+  EXPECT_EQ(e.where().file, "dup.yaml");
+  EXPECT_EQ(e.where().line, 8);
+  EXPECT_EQ(e.where().column, 9);
+  EXPECT_EQ(std::string(e.what()).rfind("dup.yaml:8:9: shadowers[0].id = prey: ", 0), 0u);
+}
+
+TEST(ScenarioLoaderTest, MissingKeyIsReportedAtTheEnclosingMap) {
+  std::string text = kMinimal;
+  text.erase(text.find("    r: 10\n"), 10);
+  const ScenarioError e = LoadError(text);
+  EXPECT_EQ(e.key_path(), "shadowers[0].r");
+  EXPECT_EQ(e.rule(), "required key is missing");
+  EXPECT_EQ(e.where().line, 8);  // "  - id: hunter": the map starts at "id"
+  EXPECT_EQ(e.where().column, 5);
+}
+
+TEST(ScenarioLoaderTest, SyntaxErrorCarriesTheParsersMark) {
+  const ScenarioError e = LoadError("version: 1\nname: x\nshadowees: [\n");
+  EXPECT_GT(e.where().line, 0);
+  EXPECT_NE(e.rule().find("not valid YAML"), std::string::npos);
+}
+
+TEST(ScenarioLoaderTest, EmptySourceNameIsShownAsString) {
+  const ScenarioError e = LoadError("version: 2\n", "");
+  EXPECT_EQ(e.where().file, "<string>");
+}
+
+TEST(ScenarioLoaderTest, MissingFileAndDirectoryAreNamed) {
+  try {
+    LoadScenarioFile("tests/scenarios/no-such-file.yaml");
+    FAIL();
+  } catch (const ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("tests/scenarios/no-such-file.yaml: cannot open"),
+              std::string::npos)
+        << e.what();
+    EXPECT_EQ(e.where().line, 0);
+  }
+  try {
+    LoadScenarioFile("tests/scenarios");
+    FAIL();
+  } catch (const ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("is a directory"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(LoadScenarioFile(""), ScenarioError);
+}
+
+TEST(SourceMapTest, FallsBackToTheNearestEnclosingKey) {
+  SourceMap map("f.yaml");
+  map.Add("", 1, 1);
+  map.Add("shadowers[0]", 8, 5);
+  map.Add("shadowers[0].gains", 12, 12);
+  const SourceLocation exact = map.Find("shadowers[0].gains");
+  EXPECT_EQ(exact.line, 12);
+  EXPECT_EQ(map.Find("shadowers[0].gains.delta[1]").line, 12);
+  EXPECT_EQ(map.Find("shadowers[0].theta").line, 8);
+  EXPECT_EQ(map.Find("shadowees[3].target").line, 1);
+  EXPECT_EQ(SourceMap("g.yaml").Find("a.b").line, 0);
+  EXPECT_EQ(SourceMap("g.yaml").Find("a.b").file, "g.yaml");
+}
+
+// ---------------------------------------------------------------------------------------------
+// ValidateScenario on scenarios built in code (no file, no line).
+
+Scenario CodeBuiltScenario() {
+  Scenario s = LoadScenarioString(kMinimal, "");
+  s.source = "";
+  return s;
+}
+
+TEST(ValidateScenarioTest, AcceptsAValidScenarioBuiltInCode) {
+  Scenario s;
+  s.name = "in-code";
+  Shadowee e;
+  e.id = "prey";
+  e.initial_position = Vec2(25.0, 0.0);
+  e.target = Vec2(20.0, 25.0);
+  s.shadowees.push_back(e);
+  Shadower h;
+  h.id = "hunter";
+  h.chases = 0;
+  h.initial_r = 10;
+  h.initial_theta = 0;
+  s.shadowers.push_back(h);
+  EXPECT_NO_THROW(ValidateScenario(s));
+}
+
+TEST(ValidateScenarioTest, NamesKeyValueAndRuleWithoutALine) {
+  Scenario s = CodeBuiltScenario();
+  s.shadowers[0].gains.alpha = -1;
+  const ScenarioError e = ValidateError(s);
+  EXPECT_EQ(e.key_path(), "shadowers[0].gains.alpha");
+  EXPECT_EQ(e.value(), "-1");
+  EXPECT_EQ(e.rule(), "must be > 0");
+  EXPECT_EQ(e.where().line, 0);
+  EXPECT_STREQ(e.what(), "shadowers[0].gains.alpha = -1: must be > 0");
+}
+
+TEST(ValidateScenarioTest, ChecksEveryRangeRule) {
+  struct Case {
+    std::function<void(Scenario*)> breaks;
+    std::string key_path;
+    std::string rule;
+  };
+  const double nan = std::nan("");
+  const std::vector<Case> cases = {
+      {[](Scenario* s) { s->version = 2; }, "version", "unsupported format version; must be 1"},
+      {[](Scenario* s) { s->name = "a b"; }, "name", "must match [A-Za-z0-9_.-]+"},
+      {[](Scenario* s) { s->eta = -1; }, "eta", "must be >= 0"},
+      {[](Scenario* s) { s->capture_radius = 0; }, "capture_radius", "must be > 0"},
+      {[](Scenario* s) { s->integration.step_s = 0; }, "integration.step", "must be > 0"},
+      {[](Scenario* s) { s->integration.t_max_s = 0.001; }, "integration.t_max",
+       "must be >= integration.step = 0.01"},
+      {[](Scenario* s) { s->integration.record_interval_s = -1; }, "integration.record_interval",
+       "must be > 0"},
+      {[](Scenario* s) { s->integration.abs_tol = 0; }, "integration.abs_tol", "must be > 0"},
+      {[](Scenario* s) { s->integration.rel_tol = 0; }, "integration.rel_tol", "must be > 0"},
+      {[](Scenario* s) { s->shadowees.clear(); }, "shadowees", "must list at least one shadowee"},
+      {[](Scenario* s) { s->shadowees[0].id = ""; }, "shadowees[0].id",
+       "must match [A-Za-z][A-Za-z0-9_]* and be at most 63 characters"},
+      {[nan](Scenario* s) { s->shadowees[0].initial_position.y() = nan; },
+       "shadowees[0].position[1]", "must be finite"},
+      {[](Scenario* s) { s->shadowees[0].target.x() = HUGE_VAL; }, "shadowees[0].target[0]",
+       "must be finite"},
+      {[](Scenario* s) { s->shadowees[0].target_radius = -1; }, "shadowees[0].target_radius",
+       "must be >= 0"},
+      {[](Scenario* s) { s->shadowees[0].gains.beta = -1; }, "shadowees[0].gains.beta",
+       "must be >= 0"},
+      {[](Scenario* s) { s->shadowees[0].gains.delta.y() = 0; }, "shadowees[0].gains.delta[1]",
+       "must be > 0"},
+      {[](Scenario* s) { s->shadowees[0].safety_radius = -0.1; }, "shadowees[0].safety_radius",
+       "must be >= 0"},
+      {[](Scenario* s) { s->shadowees[0].max_speed = 0.0; }, "shadowees[0].max_speed",
+       "must be > 0"},
+      {[](Scenario* s) { s->shadowers[0].chases = 1; }, "shadowers[0].chases",
+       "must be the index of a shadowee, 0 .. 0"},
+      {[](Scenario* s) { s->shadowers[0].initial_r = 0; }, "shadowers[0].r", "must be > 0"},
+      {[nan](Scenario* s) { s->shadowers[0].initial_theta = nan; }, "shadowers[0].theta",
+       "must be finite"},
+      {[](Scenario* s) { s->shadowers[0].gains.gamma = 0; }, "shadowers[0].gains.gamma",
+       "must be > 0"},
+      {[](Scenario* s) {
+         s->obstacles.push_back({"rock", {-50, -50}, -1});
+       },
+       "obstacles[0].radius", "must be >= 0"},
+  };
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    SCOPED_TRACE("case " + std::to_string(i) + ": " + cases[i].key_path);
+    Scenario s = CodeBuiltScenario();
+    cases[i].breaks(&s);
+    const ScenarioError e = ValidateError(s);
+    EXPECT_EQ(e.key_path(), cases[i].key_path);
+    EXPECT_EQ(e.rule(), cases[i].rule);
+  }
+}
+
+TEST(ValidateScenarioTest, ShadoweeGammaIsNotChecked) {
+  // γ belongs to the shadower's singularity term of (5); a shadowee's value is unused.
+  Scenario s = CodeBuiltScenario();
+  s.shadowees[0].gains.gamma = -5;
+  EXPECT_NO_THROW(ValidateScenario(s));
+}
+
+TEST(ValidateScenarioTest, ReportsTheSourceFileWhenKnown) {
+  Scenario s = CodeBuiltScenario();
+  s.source = "from-network";
+  s.eta = -1;
+  EXPECT_STREQ(ValidateError(s).what(), "from-network: eta = -1: must be >= 0");
+}
+
+// ---------------------------------------------------------------------------------------------
+// Robustness: nothing the file holds may crash the loader or escape as another exception.
+
+TEST(ScenarioLoaderRobustnessTest, EveryTruncationAndSeededMutationIsAScenarioErrorOrValid) {
+  const std::string original = ReadAll("deploy/scenarios/paper-scenario-2.yaml");
+  ASSERT_FALSE(original.empty());
+  auto load = [](const std::string& text) {
+    try {
+      LoadScenarioString(text, "fuzz.yaml");
+    } catch (const ScenarioError&) {
+    } catch (const std::exception& e) {
+      ADD_FAILURE() << "not a ScenarioError: " << e.what() << "\n" << text;
+    }
+  };
+  for (std::size_t n = 0; n <= original.size(); ++n) load(original.substr(0, n));
+
+  std::mt19937 rng(20240601);  // fixed seed: deterministic
+  const std::string alphabet = "{}[]:,-#&*!|>'\"%@`?\n\t .0123456789eE+abcxyz\x01\xff";
+  std::uniform_int_distribution<std::size_t> pick_char(0, alphabet.size() - 1);
+  std::uniform_int_distribution<std::size_t> pick_pos(0, original.size() - 1);
+  for (int trial = 0; trial < 3000; ++trial) {
+    std::string text = original;
+    const int edits = 1 + trial % 4;
+    for (int k = 0; k < edits; ++k) text[pick_pos(rng)] = alphabet[pick_char(rng)];
+    load(text);
+  }
+}
+
+TEST(FormatNumberTest, ShortestRoundTrip) {
+  EXPECT_EQ(FormatNumber(200), "200");
+  EXPECT_EQ(FormatNumber(0.01), "0.01");
+  EXPECT_EQ(FormatNumber(0.1), "0.1");
+  EXPECT_EQ(FormatNumber(kPi / 2), "1.5707963267948966");
+  EXPECT_EQ(FormatNumber(1e-10), "1e-10");
+  EXPECT_EQ(FormatNumber(std::nan("")), ".nan");
+  EXPECT_EQ(FormatNumber(-HUGE_VAL), "-.inf");
+  EXPECT_EQ(FormatPoint(Vec2(25, -0.5)), "(25, -0.5)");
+}
+
+}  // namespace
+}  // namespace mocam::core

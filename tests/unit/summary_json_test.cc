@@ -1,0 +1,167 @@
+// summary.json: every field of docs/OUTPUTS.md, the nulls (no obstacles, no pairs, never
+// reached, unknown step counts), and the file written and parsed back.
+
+#include "common/io/summary_json.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "common/core/scenario_validation.h"
+#include "common/io/io_error.h"
+#include "tests/support/paper_scenarios.h"
+
+namespace mocam::io {
+namespace {
+
+using core::Scenario;
+using Json = nlohmann::ordered_json;
+
+/// Simulates `s` (validated) and returns its summary.json document.
+Json RunSummaryJson(const Scenario& s, core::SimulationResult* result_out = nullptr) {
+  core::ValidateScenario(s);
+  core::SimulationHooks hooks;
+  hooks.record = false;
+  const core::SimulationResult result = core::Simulate(s, hooks);
+  if (result_out != nullptr) *result_out = result;
+  return SummaryJson(result.summary, s, SimulationMetadata(s, result));
+}
+
+/// Paper scenario 1 plus a second, independent shadowee: one avoiding pair (shadowee–shadowee,
+/// and the shadower with the other shadowee), so robot clearance is measured.
+Scenario WithSecondShadowee() {
+  Scenario s = testing::PaperScenario1();
+  core::Shadowee other = s.shadowees[0];
+  other.id = "bystander";
+  other.initial_position = {-20.0, 10.0};
+  other.target = {-25.0, 20.0};
+  s.shadowees.push_back(other);
+  return s;
+}
+
+TEST(SummaryJson, PaperScenario1Converges) {
+  const Scenario s = testing::PaperScenario1();
+  core::SimulationResult r;
+  const Json j = RunSummaryJson(s, &r);
+  EXPECT_EQ(j["format_version"], kSummaryFormatVersion);
+  EXPECT_EQ(j["scenario"], "paper-scenario-1");
+  EXPECT_EQ(j["producer"], "simulate");
+  EXPECT_EQ(j["converged"], true);
+  EXPECT_EQ(j["stop_reason"], "converged");
+  EXPECT_EQ(j["left_domain"], false);
+  EXPECT_EQ(j["t_end"].get<double>(), r.summary.t_end);
+  EXPECT_EQ(j["final_L"].get<double>(), r.summary.final_L);
+  EXPECT_EQ(j["L_monotone"], true);
+  EXPECT_EQ(j["L_monotone_tolerance"].get<double>(), r.summary.L_monotone_tolerance);
+  EXPECT_EQ(j["max_L_increase"].get<double>(), r.summary.max_L_increase);
+  EXPECT_LT(j["max_L_increase"].get<double>(), 0.0);  // L strictly decreasing
+  EXPECT_EQ(j["max_ccl_deviation"].get<double>(), r.summary.max_ccl_deviation);
+  EXPECT_LT(j["max_ccl_deviation"].get<double>(), 1e-9);
+  EXPECT_TRUE(j["min_obstacle_clearance"].is_null());
+  EXPECT_TRUE(j["min_robot_clearance"].is_null());
+  EXPECT_EQ(j["capture_radius"].get<double>(), 0.5);
+  const Json& integ = j["integrator"];
+  EXPECT_EQ(integ["method"], "rk4");
+  EXPECT_EQ(integ["step"].get<double>(), 0.01);
+  EXPECT_EQ(integ["t_max"].get<double>(), 200.0);
+  EXPECT_EQ(integ["record_interval"].get<double>(), 0.1);
+  EXPECT_EQ(integ["abs_tol"].get<double>(), 1e-10);
+  EXPECT_EQ(integ["rel_tol"].get<double>(), 1e-10);
+  EXPECT_EQ(integ["stop_when_converged"], true);
+  EXPECT_EQ(j["steps"].get<std::size_t>(), r.steps);
+  EXPECT_EQ(j["evaluations"].get<std::size_t>(), r.evaluations);
+  EXPECT_EQ(j["instants"].get<std::size_t>(), r.summary.instants);
+  EXPECT_EQ(j["measured_at"], "integration steps");
+
+  ASSERT_EQ(j["robots"].size(), 2u);
+  const Json& prey = j["robots"][0];
+  EXPECT_EQ(prey["id"], "shadowee");
+  EXPECT_EQ(prey["role"], "shadowee");
+  EXPECT_EQ(prey["target_radius"].get<double>(), 0.5);
+  EXPECT_EQ(prey["arrival_time"].get<double>(), *r.summary.arrival_time[0]);
+  EXPECT_FALSE(prey.contains("capture_time"));
+  const Json& hunter = j["robots"][1];
+  EXPECT_EQ(hunter["id"], "shadower");
+  EXPECT_EQ(hunter["role"], "shadower");
+  EXPECT_EQ(hunter["chases"], "shadowee");
+  EXPECT_EQ(hunter["capture_time"].get<double>(), *r.summary.capture_time[0]);
+  EXPECT_FALSE(hunter.contains("arrival_time"));
+  // The run ends at the later of the two events.
+  EXPECT_EQ(j["t_end"].get<double>(),
+            std::max(prey["arrival_time"].get<double>(), hunter["capture_time"].get<double>()));
+}
+
+TEST(SummaryJson, ObstacleClearanceWithObstacles) {
+  const Json j = RunSummaryJson(testing::PaperScenario2());
+  ASSERT_TRUE(j["min_obstacle_clearance"].is_number());
+  EXPECT_GT(j["min_obstacle_clearance"].get<double>(), 0.0);
+  EXPECT_TRUE(j["min_robot_clearance"].is_null());
+  EXPECT_EQ(j["converged"], true);
+}
+
+TEST(SummaryJson, RobotClearanceWithPairs) {
+  const Json j = RunSummaryJson(WithSecondShadowee());
+  ASSERT_TRUE(j["min_robot_clearance"].is_number());
+  EXPECT_GT(j["min_robot_clearance"].get<double>(), 0.0);
+  EXPECT_TRUE(j["min_obstacle_clearance"].is_null());
+  ASSERT_EQ(j["robots"].size(), 3u);
+  EXPECT_EQ(j["robots"][1]["id"], "bystander");
+  EXPECT_EQ(j["robots"][2]["role"], "shadower");
+}
+
+TEST(SummaryJson, NullTimesWhenNeverReached) {
+  Scenario s = testing::PaperScenario1();
+  s.integration.t_max_s = 1.0;
+  const Json j = RunSummaryJson(s);
+  EXPECT_EQ(j["converged"], false);
+  EXPECT_EQ(j["stop_reason"], "t_max");
+  EXPECT_EQ(j["t_end"].get<double>(), 1.0);
+  EXPECT_TRUE(j["robots"][0]["arrival_time"].is_null());
+  EXPECT_TRUE(j["robots"][1]["capture_time"].is_null());
+}
+
+TEST(SummaryJson, UnknownStepCountsAreNull) {
+  // What the distributed recorder writes: measured at the recorded instants, no step counts.
+  const Scenario s = testing::PaperScenario1();
+  const core::LyapunovFunction L(s);
+  const core::RunMonitor monitor(L);
+  RunMetadata meta;
+  meta.producer = "recorder";
+  meta.stop_reason = "t_max";
+  meta.measured_at = "recorded instants";
+  meta.integration = s.integration;
+  const Json j = SummaryJson(monitor.summary(), s, meta);
+  EXPECT_TRUE(j["steps"].is_null());
+  EXPECT_TRUE(j["evaluations"].is_null());
+  EXPECT_EQ(j["producer"], "recorder");
+  EXPECT_EQ(j["instants"], 0);
+}
+
+TEST(SummaryJson, RejectsASummaryOfAnotherScenario) {
+  const core::LyapunovFunction L(WithSecondShadowee());
+  const core::RunMonitor monitor(L);
+  EXPECT_THROW(SummaryJson(monitor.summary(), testing::PaperScenario1(), RunMetadata{}),
+               std::invalid_argument);
+}
+
+TEST(SummaryJson, WrittenFileParsesBackEqual) {
+  const Json j = RunSummaryJson(testing::PaperScenario2());
+  const std::string path = (std::filesystem::temp_directory_path() /
+                            ("mocam-summary-test-" + std::to_string(::getpid()) + ".json"))
+                               .string();
+  WriteJsonFile(path, j);
+  std::ifstream in(path);
+  const Json back = Json::parse(in);
+  std::remove(path.c_str());
+  EXPECT_EQ(back, j);
+  // Doubles print with round-trip precision.
+  EXPECT_EQ(back["final_L"].get<double>(), j["final_L"].get<double>());
+  EXPECT_THROW(WriteJsonFile("/nonexistent-dir/summary.json", j), IoError);
+}
+
+}  // namespace
+}  // namespace mocam::io
