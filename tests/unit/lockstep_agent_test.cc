@@ -11,6 +11,7 @@
 #include <memory>
 
 #include "common/core/simulator.h"
+#include "common/runtime/step_assembler.h"
 #include "tests/support/paper_scenarios.h"
 
 namespace mocam::runtime {
@@ -127,6 +128,40 @@ TEST(LockstepAgentTest, WaitsForMissingPeer) {
   prey.Start();
   EXPECT_FALSE(prey.TryAdvance().has_value());
   EXPECT_EQ(prey.waiting_for(), 1);
+}
+
+}  // namespace
+}  // namespace mocam::runtime
+
+namespace mocam::runtime {
+namespace {
+
+TEST(StepAssemblerTest, HandsOutWholeStepsInOrder) {
+  const core::Scenario s = testing::PaperScenario1();
+  StepAssembler steps(s);
+  RobotSample prey;
+  prey.robot = 0;
+  prey.position = {25.0, 0.0};
+  RobotSample hunter;
+  hunter.robot = 1;
+  hunter.r = 10.0;
+  steps.Add(prey);
+  EXPECT_FALSE(steps.Next().has_value());
+  EXPECT_EQ(steps.MissingRobots(), std::vector<int>{1});
+  RobotSample stage1 = hunter;
+  stage1.stage = 1;
+  steps.Add(stage1);  // not a committed state: ignored
+  EXPECT_FALSE(steps.Next().has_value());
+  RobotSample later = prey;
+  later.step = 1;
+  steps.Add(later);  // a step ahead is kept for later
+  steps.Add(hunter);
+  const auto step0 = steps.Next();
+  ASSERT_TRUE(step0.has_value());
+  EXPECT_EQ(step0->n, 0u);
+  EXPECT_EQ(step0->x, (core::StateVector{25.0, 0.0, 10.0, 0.0}));
+  EXPECT_FALSE(steps.Next().has_value());
+  EXPECT_EQ(steps.pending_step(), 1u);
 }
 
 }  // namespace

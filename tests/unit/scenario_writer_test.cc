@@ -1,0 +1,75 @@
+// ScenarioToYaml writes every value explicitly: loading what it writes gives the scenario back
+// exactly (bit for bit), for every scenario shipped in deploy/scenarios.
+
+#include "common/core/scenario_writer.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "common/core/scenario_loader.h"
+
+namespace mocam::core {
+namespace {
+
+void ExpectSameGains(const Gains& a, const Gains& b, bool gamma) {
+  EXPECT_EQ(a.alpha, b.alpha);
+  EXPECT_EQ(a.beta, b.beta);
+  if (gamma) {
+    EXPECT_EQ(a.gamma, b.gamma);
+  }
+  EXPECT_EQ(a.delta, b.delta);
+}
+
+TEST(ScenarioWriterTest, RoundTripsEveryDeployScenario) {
+  int files = 0;
+  for (const auto& entry : std::filesystem::directory_iterator("deploy/scenarios")) {
+    if (entry.path().extension() != ".yaml") continue;
+    ++files;
+    SCOPED_TRACE(entry.path().string());
+    const Scenario a = LoadScenarioFile(entry.path().string());
+    const Scenario b = LoadScenarioString(ScenarioToYaml(a), "written");
+    EXPECT_EQ(a.name, b.name);
+    EXPECT_EQ(a.description, b.description);
+    EXPECT_EQ(a.eta, b.eta);
+    EXPECT_EQ(a.capture_radius, b.capture_radius);
+    EXPECT_EQ(a.integration.method, b.integration.method);
+    EXPECT_EQ(a.integration.step_s, b.integration.step_s);
+    EXPECT_EQ(a.integration.t_max_s, b.integration.t_max_s);
+    EXPECT_EQ(a.integration.record_interval_s, b.integration.record_interval_s);
+    EXPECT_EQ(a.integration.abs_tol, b.integration.abs_tol);
+    EXPECT_EQ(a.integration.rel_tol, b.integration.rel_tol);
+    EXPECT_EQ(a.integration.stop_when_converged, b.integration.stop_when_converged);
+    ASSERT_EQ(a.shadowees.size(), b.shadowees.size());
+    for (std::size_t k = 0; k < a.shadowees.size(); ++k) {
+      EXPECT_EQ(a.shadowees[k].id, b.shadowees[k].id);
+      EXPECT_EQ(a.shadowees[k].initial_position, b.shadowees[k].initial_position);
+      EXPECT_EQ(a.shadowees[k].target, b.shadowees[k].target);
+      EXPECT_EQ(a.shadowees[k].target_radius, b.shadowees[k].target_radius);
+      EXPECT_EQ(a.shadowees[k].safety_radius, b.shadowees[k].safety_radius);
+      EXPECT_EQ(a.shadowees[k].max_speed, b.shadowees[k].max_speed);
+      ExpectSameGains(a.shadowees[k].gains, b.shadowees[k].gains, false);
+    }
+    ASSERT_EQ(a.shadowers.size(), b.shadowers.size());
+    for (std::size_t j = 0; j < a.shadowers.size(); ++j) {
+      EXPECT_EQ(a.shadowers[j].id, b.shadowers[j].id);
+      EXPECT_EQ(a.shadowers[j].focal_point, b.shadowers[j].focal_point);
+      EXPECT_EQ(a.shadowers[j].chases, b.shadowers[j].chases);
+      EXPECT_EQ(a.shadowers[j].initial_r, b.shadowers[j].initial_r);
+      EXPECT_EQ(a.shadowers[j].initial_theta, b.shadowers[j].initial_theta);
+      EXPECT_EQ(a.shadowers[j].safety_radius, b.shadowers[j].safety_radius);
+      EXPECT_EQ(a.shadowers[j].max_speed, b.shadowers[j].max_speed);
+      ExpectSameGains(a.shadowers[j].gains, b.shadowers[j].gains, true);
+    }
+    ASSERT_EQ(a.obstacles.size(), b.obstacles.size());
+    for (std::size_t l = 0; l < a.obstacles.size(); ++l) {
+      EXPECT_EQ(a.obstacles[l].id, b.obstacles[l].id);
+      EXPECT_EQ(a.obstacles[l].center, b.obstacles[l].center);
+      EXPECT_EQ(a.obstacles[l].radius, b.obstacles[l].radius);
+    }
+  }
+  EXPECT_GE(files, 4);
+}
+
+}  // namespace
+}  // namespace mocam::core
