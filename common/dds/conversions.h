@@ -1,0 +1,48 @@
+#pragma once
+
+/// @file
+/// Conversions between the model (core::Scenario, RobotStateSample, RejectCounts) and the wire
+/// types generated from idl/mocam.idl. Scenario → message → scenario is exact (doubles are
+/// copied, never recomputed).
+
+#include <stdexcept>
+
+#include "common/core/scenario.h"
+#include "common/dds/robot_state.h"
+#include "common/dds/run_settings.h"
+#include "common/dds/state_filter.h"
+#include "idl/mocam.h"
+
+namespace mocam::dds {
+
+/// A value does not fit the wire type (an id longer than its bound, a shadower chasing an index
+/// out of range) or a message does not describe a model (an unknown shadowee id, method or
+/// mode). The message names the field and the value.
+class ConversionError : public std::invalid_argument {
+ public:
+  using std::invalid_argument::invalid_argument;
+};
+
+/// The scenario and run settings as one message. Throws ConversionError.
+msg::Scenario ToMessage(const core::Scenario& scenario, const RunSettings& run);
+
+/// What a process reconstructs from a scenario message.
+struct ScenarioAndRun {
+  core::Scenario scenario;
+  RunSettings run;
+};
+
+/// Inverse of ToMessage; `shadower.chases` is resolved from the shadowee id back to its index.
+/// Throws ConversionError. The result is not validated (the coordinator validated it before
+/// publishing; a receiver may run ValidateScenario again).
+ScenarioAndRun FromMessage(const msg::Scenario& message);
+
+/// Throws ConversionError if robot_id or reason exceed their bounds (64, 128 characters).
+msg::RobotState ToMessage(const RobotStateSample& sample);
+/// Copies every field; an out-of-range role or health value is kept (the filter rejects it).
+RobotStateSample FromMessage(const msg::RobotState& message);
+
+msg::RejectCounters ToMessage(const RejectCounts& counts);
+RejectCounts FromMessage(const msg::RejectCounters& message);
+
+}  // namespace mocam::dds

@@ -1,0 +1,122 @@
+#pragma once
+
+/// @file
+/// The one way a mocam process creates a DDS DomainParticipant.
+///
+/// Participant::Create loads the chosen profile of deploy/profiles (built into the library),
+/// applies the options, and for the `local` profile checks that the result is confined to this
+/// host (UDP only on 127.0.0.1, shared memory, no multicast locator, loopback initial peers,
+/// builtin transports off, SIMPLE discovery); it refuses to create anything else. There is no
+/// other constructor: no mocam participant can be created unconfined by accident.
+///
+/// A Participant also keeps the names of the remote participants it discovers (SenderRegistry),
+/// so that a reader can tell which process published a sample (SenderOf).
+///
+/// Lifetime: Writer and Reader hold a shared_ptr to their Participant, which therefore outlives
+/// them. The participant listener handles discovery only (status mask none): every reader and
+/// writer has its own listener (Fast DDS 2.9.1 crashes when the participant listener receives
+/// a deadline event of an entity without one).
+
+#include <chrono>
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
+#include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+#include <functional>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "common/dds/guid.h"
+#include "common/dds/participant_options.h"
+#include "common/dds/sender_registry.h"
+
+namespace mocam::dds {
+
+/// Why `qos` is not confined to this host; empty if it is. Checks: builtin transports off;
+/// every user transport shared memory or UDPv4 whitelisted to 127.0.0.0/8 only; no multicast
+/// locator (metatraffic or default); metatraffic unicast locators set (else Fast DDS adds
+/// multicast ones) and loopback; initial peers set and loopback; SIMPLE discovery.
+std::vector<std::string> ConfinementViolations(
+    const eprosima::fastdds::dds::DomainParticipantQos& qos);
+
+/// The participant QoS that Create would use for `options` (profile loaded and patched, not
+/// yet checked). Throws DdsConfigError. For inspection and tests.
+eprosima::fastdds::dds::DomainParticipantQos ParticipantQosFor(
+    const ResolvedParticipantOptions& options);
+
+/// Converts a Fast DDS GUID or instance handle to the plain form.
+Guid ToGuid(const eprosima::fastrtps::rtps::GUID_t& guid);
+Guid ToGuid(const eprosima::fastrtps::rtps::InstanceHandle_t& handle);
+
+class Participant : public std::enable_shared_from_this<Participant> {
+ public:
+  /// A remote participant appeared (alive = true) or left / was dropped (alive = false).
+  using DiscoveryCallback = std::function<void(const std::string& name, bool alive)>;
+
+  /// Resolves `options` against the environment and creates the participant.
+  /// Throws DdsConfigError (bad option, refused or failed creation).
+  static std::shared_ptr<Participant> Create(const ParticipantOptions& options);
+  /// Creates the participant of already resolved options. Throws DdsConfigError.
+  static std::shared_ptr<Participant> Create(const ResolvedParticipantOptions& options);
+
+  ~Participant();
+  Participant(const Participant&) = delete;
+  Participant& operator=(const Participant&) = delete;
+
+  const std::string& name() const { return options_.name; }
+  int domain_id() const { return options_.domain_id; }
+  Profile profile() const { return options_.profile; }
+  /// This participant's GUID prefix.
+  const GuidPrefix& prefix() const { return prefix_; }
+
+  /// Remote participants by prefix (and this one); thread-safe.
+  const SenderRegistry& senders() const { return senders_; }
+
+  /// Name of the participant that owns the writer `publication_handle` (SampleInfo), waiting
+  /// up to `grace` if it is not discovered yet; nullopt if still unknown.
+  std::optional<std::string> SenderOf(
+      const eprosima::fastrtps::rtps::InstanceHandle_t& publication_handle,
+      std::chrono::milliseconds grace = std::chrono::milliseconds(100)) const;
+
+  /// Waits until a participant called `name` is discovered; false on timeout.
+  bool WaitForParticipant(const std::string& name, std::chrono::milliseconds timeout) const {
+    return senders_.WaitForName(name, timeout);
+  }
+
+  /// Called from a Fast DDS thread for every remote participant discovered or lost. Set it
+  /// before creating endpoints; it must not block.
+  void SetDiscoveryCallback(DiscoveryCallback callback);
+
+  /// The topic `topic_name` of type `type` (registered on first use); one Topic per name.
+  /// Throws DdsConfigError if the name is in use with another type.
+  eprosima::fastdds::dds::Topic* GetTopic(const std::string& topic_name,
+                                          const eprosima::fastdds::dds::TypeSupport& type);
+
+  eprosima::fastdds::dds::DomainParticipant* get() const { return participant_; }
+  eprosima::fastdds::dds::Publisher* publisher() const { return publisher_; }
+  eprosima::fastdds::dds::Subscriber* subscriber() const { return subscriber_; }
+
+ private:
+  class Listener;
+  explicit Participant(ResolvedParticipantOptions options);
+
+  ResolvedParticipantOptions options_;
+  SenderRegistry senders_;
+  std::unique_ptr<Listener> listener_;
+  mutable std::mutex mutex_;
+  DiscoveryCallback discovery_callback_;
+  std::map<std::string, eprosima::fastdds::dds::Topic*> topics_;
+  eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
+  eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
+  eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
+  GuidPrefix prefix_{};
+};
+
+}  // namespace mocam::dds

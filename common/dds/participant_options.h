@@ -1,0 +1,108 @@
+#pragma once
+
+/// @file
+/// How a mocam process joins DDS: which profile (local | lan | discovery-server), which domain,
+/// and its name. Pure configuration; `participant.h` turns resolved options into a participant.
+///
+/// Precedence for every setting: the explicit field (a command-line flag) > the environment
+/// variable > the default. Environment variables:
+///
+/// | variable                | meaning                                              | default |
+/// |-------------------------|------------------------------------------------------|---------|
+/// | MOCAM_DDS_PROFILE       | `local`, `lan` or `discovery-server`                 | local   |
+/// | MOCAM_DOMAIN_ID         | DDS domain id 0..232                                 | (below) |
+/// | ROS_DOMAIN_ID           | used when MOCAM_DOMAIN_ID is unset                   | 0       |
+/// | MOCAM_DDS_INTERFACE     | network interface for `lan` (and `discovery-server`) |         |
+/// | MOCAM_DISCOVERY_SERVER  | `HOST:PORT[;HOST:PORT...]` for `discovery-server`    |         |
+/// | ROS_DISCOVERY_SERVER    | used when MOCAM_DISCOVERY_SERVER is unset; refused   |         |
+/// |                         | with `local`/`lan` (Fast DDS would silently turn the |         |
+/// |                         | participant into a client of that server)            |         |
+/// | MOCAM_DDS_PROFILES_DIR  | load `<profile>.xml` from this directory instead of  | built in|
+/// |                         | the copy of deploy/profiles built into the library   |         |
+///
+/// A bad value is a DdsConfigError naming the variable (or option), the value and the rule.
+
+#include <functional>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace mocam::dds {
+
+/// A configuration error: bad option or environment value, unusable profile, refused setup.
+/// Services report it and exit with status 2 (STYLE.md: configuration errors never crash).
+class DdsConfigError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// The DDS deployment profiles of deploy/profiles/.
+enum class Profile {
+  /// All participants on this host: UDP on 127.0.0.1 + shared memory, unicast discovery, no
+  /// multicast; verified confined before creation. The default.
+  kLocal,
+  /// Several hosts on one LAN segment: multicast discovery on one named interface.
+  kLan,
+  /// Clients of a Fast DDS discovery server (`fastdds discovery`), for routed networks.
+  kDiscoveryServer,
+};
+
+/// "local", "lan", "discovery-server".
+std::string_view ToString(Profile profile);
+/// Inverse of ToString; nullopt for anything else.
+std::optional<Profile> ParseProfile(std::string_view text);
+
+/// Largest domain id the RTPS port formula allows (7400 + 250 d + offsets ≤ 65535).
+inline constexpr int kMaxDomainId = 232;
+/// Domain used when neither an option nor MOCAM_DOMAIN_ID / ROS_DOMAIN_ID sets one (the ROS 2
+/// default). Tests always pass their own domain id.
+inline constexpr int kDefaultDomainId = 0;
+
+/// What the caller asks for; unset fields are taken from the environment, then defaults.
+struct ParticipantOptions {
+  std::optional<Profile> profile;
+  std::optional<int> domain_id;
+  /// `lan`: the network interface (e.g. "eth1") whose IPv4 address the UDP transport is
+  /// restricted to. `discovery-server`: optional, the same restriction.
+  std::string interface;
+  /// `discovery-server`: "HOST:PORT[;HOST:PORT...]"; entry i is the server started with `-i i`.
+  std::string discovery_server;
+  /// The participant name, normally ParticipantName(identity) ("mocam/agent/r1"). Required.
+  std::string name;
+};
+
+/// Options after applying the environment and defaults; every field is set and checked.
+struct ResolvedParticipantOptions {
+  Profile profile = Profile::kLocal;
+  int domain_id = kDefaultDomainId;
+  std::string interface;
+  std::string discovery_server;
+  std::string name;
+  /// Directory with `<profile>.xml` overriding the built-in profiles; empty = built in.
+  std::string profiles_dir;
+};
+
+/// Reads one environment variable; nullopt if unset. Injected so tests need no real environment.
+using EnvLookup = std::function<std::optional<std::string>(const char* variable)>;
+
+/// The process environment (std::getenv).
+EnvLookup ProcessEnvironment();
+
+/// Applies `env` and the defaults to `options` and checks the result. Throws DdsConfigError.
+ResolvedParticipantOptions ResolveParticipantOptions(const ParticipantOptions& options,
+                                                     const EnvLookup& env = ProcessEnvironment());
+
+/// One discovery server address of a `discovery-server` profile.
+struct DiscoveryServerAddress {
+  std::string host;   ///< IPv4 address or host name
+  int port = 11811;   ///< UDP port
+  int server_id = 0;  ///< position in the list: the `-i` the server was started with
+};
+
+/// Parses "HOST:PORT[;HOST:PORT...]" (an empty entry keeps its position, as in
+/// ROS_DISCOVERY_SERVER: ";127.0.0.1:11812" is server 1). Throws DdsConfigError.
+std::vector<DiscoveryServerAddress> ParseDiscoveryServers(std::string_view text);
+
+}  // namespace mocam::dds

@@ -1,0 +1,106 @@
+#include "common/dds/qos.h"
+
+namespace mocam::dds {
+
+namespace fdds = eprosima::fastdds::dds;
+
+namespace {
+
+constexpr std::chrono::milliseconds kHeartbeatPeriod{100};
+constexpr std::chrono::milliseconds kDefaultLease{500};
+
+// The policies every mocam topic shares: reliable, transient local, keep last `depth`.
+TopicQos ReliableTransientLocal(std::int32_t depth) {
+  TopicQos q;
+  q.writer = fdds::DATAWRITER_QOS_DEFAULT;
+  q.reader = fdds::DATAREADER_QOS_DEFAULT;
+  q.writer.reliability().kind = fdds::RELIABLE_RELIABILITY_QOS;
+  q.reader.reliability().kind = fdds::RELIABLE_RELIABILITY_QOS;
+  q.writer.durability().kind = fdds::TRANSIENT_LOCAL_DURABILITY_QOS;
+  q.reader.durability().kind = fdds::TRANSIENT_LOCAL_DURABILITY_QOS;
+  q.writer.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
+  q.reader.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
+  q.writer.history().depth = depth;
+  q.reader.history().depth = depth;
+  q.writer.reliable_writer_qos().times.heartbeatPeriod = ToDuration(kHeartbeatPeriod);
+  q.writer.data_sharing().off();
+  q.reader.data_sharing().off();
+  return q;
+}
+
+void AutomaticLiveliness(TopicQos* q, std::chrono::milliseconds lease) {
+  for (fdds::LivelinessQosPolicy* l : {&q->writer.liveliness(), &q->reader.liveliness()}) {
+    l->kind = fdds::AUTOMATIC_LIVELINESS_QOS;
+    l->lease_duration = ToDuration(lease);
+  }
+  // Fast DDS asserts automatic liveliness every announcement_period (< lease, ≤ 0.7 lease).
+  q->writer.liveliness().announcement_period = ToDuration(lease / 2);
+}
+
+}  // namespace
+
+eprosima::fastrtps::Duration_t ToDuration(std::chrono::nanoseconds d) {
+  if (d.count() < 0) d = std::chrono::nanoseconds(0);
+  const auto s = std::chrono::duration_cast<std::chrono::seconds>(d);
+  const auto ns = d - s;
+  return eprosima::fastrtps::Duration_t(static_cast<std::int32_t>(s.count()),
+                                        static_cast<std::uint32_t>(ns.count()));
+}
+
+const char* QosPolicyName(std::uint32_t policy_id) {
+  switch (policy_id) {
+    case fdds::DURABILITY_QOS_POLICY_ID:
+      return "DURABILITY";
+    case fdds::DEADLINE_QOS_POLICY_ID:
+      return "DEADLINE";
+    case fdds::OWNERSHIP_QOS_POLICY_ID:
+      return "OWNERSHIP";
+    case fdds::LIVELINESS_QOS_POLICY_ID:
+      return "LIVELINESS";
+    case fdds::RELIABILITY_QOS_POLICY_ID:
+      return "RELIABILITY";
+    case fdds::DESTINATIONORDER_QOS_POLICY_ID:
+      return "DESTINATION_ORDER";
+    case fdds::DATAREPRESENTATION_QOS_POLICY_ID:
+      return "DATA_REPRESENTATION";
+    case fdds::PARTITION_QOS_POLICY_ID:
+      return "PARTITION";
+    default:
+      return "other";
+  }
+}
+
+TopicQos ScenarioQos() { return ReliableTransientLocal(1); }
+
+TopicQos RobotStateQos(const StateQosOptions& options) {
+  TopicQos q = ReliableTransientLocal(options.depth);
+  AutomaticLiveliness(&q, options.liveliness_lease);
+  q.writer.deadline().period = ToDuration(options.deadline);
+  q.reader.deadline().period = ToDuration(options.deadline);
+  // One instance (this robot) per topic; a few more so a misaddressed sample is seen and
+  // rejected by the filter rather than dropped silently by the cache.
+  for (fdds::ResourceLimitsQosPolicy* r :
+       {&q.writer.resource_limits(), &q.reader.resource_limits()}) {
+    r->max_instances = 4;
+    r->max_samples_per_instance = options.depth;
+    r->max_samples = 4 * options.depth;
+  }
+  return q;
+}
+
+TopicQos RunControlQos() { return ReliableTransientLocal(8); }
+
+TopicQos ProcessStatusQos() {
+  TopicQos q = ReliableTransientLocal(1);
+  AutomaticLiveliness(&q, kDefaultLease);
+  // One instance per process; the Fast DDS default of 10 instances would drop processes.
+  for (fdds::ResourceLimitsQosPolicy* r :
+       {&q.writer.resource_limits(), &q.reader.resource_limits()}) {
+    r->max_instances = 1024;
+    r->max_samples_per_instance = 1;
+    r->max_samples = 1024;
+  }
+  return q;
+}
+
+}  // namespace mocam::dds

@@ -1,0 +1,60 @@
+#pragma once
+
+/// @file
+/// The QoS of every mocam topic, writer and reader side together (docs/DDS.md gives the reasons).
+///
+/// | topic                      | reliability | durability      | history      | liveliness      |
+/// |----------------------------|-------------|-----------------|--------------|-----------------|
+/// | rt/mocam/scenario          | reliable    | transient local | keep last 1  | default         |
+/// | rt/mocam/robot/<id>/state  | reliable    | transient local | keep last 32 | automatic 500 ms|
+/// |                            | deadline = RunSettings::stale_timeout (both sides)            |
+/// | rt/mocam/run_control       | reliable    | transient local | keep last 8  | default         |
+/// | rt/mocam/process_status    | reliable    | transient local | keep last 1 per process,
+/// automatic 500 ms |
+///
+/// Every reliable writer heartbeats every 100 ms while samples are unacknowledged (Fast DDS
+/// default: 3 s), which bounds the repair of a lost sample. Data sharing is off (it skips keyed
+/// types anyway, and it puts more files in /dev/shm).
+
+#include <chrono>
+#include <cstdint>
+#include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
+#include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
+
+namespace mocam::dds {
+
+/// Writer and reader QoS of one topic; use both as they are, or the two sides may not match.
+struct TopicQos {
+  eprosima::fastdds::dds::DataWriterQos writer;
+  eprosima::fastdds::dds::DataReaderQos reader;
+};
+
+/// Parameters of the robot state topic.
+struct StateQosOptions {
+  /// Offered (writer) and requested (reader) deadline: the reader's deadline-missed callback
+  /// fires when a robot is silent this long (also for a live robot waiting in lock-step).
+  /// Use RunSettings::stale_timeout, the same on every process, or the endpoints do not match.
+  std::chrono::milliseconds deadline{500};
+  /// Automatic liveliness lease: a killed robot process is noticed within about this long.
+  std::chrono::milliseconds liveliness_lease{500};
+  /// Keep-last depth on both sides; lock-step publishes 5 samples per step (4 RK4 stages and
+  /// the committed state) and a robot runs at most one step ahead of a peer, so 32 leaves slack.
+  std::int32_t depth = 32;
+};
+
+/// rt/mocam/scenario: a late-joining or restarted process receives the current scenario.
+TopicQos ScenarioQos();
+/// rt/mocam/robot/<id>/state.
+TopicQos RobotStateQos(const StateQosOptions& options = {});
+/// rt/mocam/run_control: the last 8 commands reach a late joiner, in order.
+TopicQos RunControlQos();
+/// rt/mocam/process_status: the latest status of every process (keyed by name).
+TopicQos ProcessStatusQos();
+
+/// Name of a QoS policy id (IncompatibleQosStatus::last_policy_id), e.g. "DEADLINE".
+const char* QosPolicyName(std::uint32_t policy_id);
+
+/// A Fast DDS duration from a std::chrono duration (negative → 0).
+eprosima::fastrtps::Duration_t ToDuration(std::chrono::nanoseconds d);
+
+}  // namespace mocam::dds

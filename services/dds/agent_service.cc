@@ -1,0 +1,324 @@
+#include "services/dds/agent_service.h"
+
+#include <map>
+#include <sstream>
+
+#include "common/core/lyapunov.h"
+#include "common/dds/identity.h"
+#include "common/dds/topics.h"
+#include "common/runtime/lockstep_agent.h"
+#include "common/runtime/realtime_agent.h"
+
+namespace mocam::services {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using std::chrono::milliseconds;
+
+std::size_t U(int i) { return static_cast<std::size_t>(i); }
+
+/// Everything an agent holds once it knows its scenario.
+class Agent {
+ public:
+  Agent(std::shared_ptr<dds::Participant> participant, dds::ScenarioAndRun run, int robot,
+        StatusWriter* status, Inbox* inbox)
+      : run_(std::move(run)),
+        scenario_(run_.scenario),
+        robot_(robot),
+        id_(RobotIds(scenario_)[U(robot)]),
+        lockstep_(run_.run.mode == dds::RunMode::kLockstep),
+        L_(scenario_),
+        qos_(StateQosForRun(run_.run)),
+        status_(status),
+        inbox_(inbox),
+        writer_(participant, scenario_, robot, run_.run.run_id, qos_, lockstep_),
+        filter_(scenario_, {run_.run.run_id, run_.run.stale_timeout, {}}) {
+    for (int i : L_.RequiredRobots(robot)) {
+      if (i != robot) peers_.push_back(i);
+    }
+    readers_ = std::make_unique<StateReaders>(participant, scenario_, peers_, qos_, inbox_);
+  }
+
+  /// Handles one event; returns false once the run is over (DONE or STOP).
+  bool Handle(InboxEvent& event) {
+    if (auto* a = std::get_if<StateArrival>(&event)) {
+      const dds::RobotStateSample wire = dds::FromMessage(a->data);
+      const dds::Admission verdict = filter_.Admit(wire, dds::ToOrigin(a->meta, a->topic_robot_id));
+      if (!verdict.accepted()) {
+        NoteRejection(*verdict.rejected, a->topic_robot_id);
+        return true;
+      }
+      const int robot = RobotIndex(scenario_, wire.robot_id);
+      const runtime::RobotSample sample = FromWire(wire, robot);
+      if (lockstep_ && lockstep_agent_) lockstep_agent_->Receive(sample);
+      if (lockstep_ && !lockstep_agent_) early_.push_back(sample);
+      latest_[robot] = {sample, a->meta.received};
+      return true;
+    }
+    if (auto* lost = std::get_if<WriterLost>(&event)) {
+      filter_.OnWriterLost(lost->writer);
+      Log("lost the state writer of " + lost->topic_robot_id + " (liveliness)");
+      return true;
+    }
+    if (const auto control = ControlOf(event, run_.run.run_id)) {
+      switch (control->command()) {
+        case msg::COMMAND_START:
+          started_ = true;
+          return true;
+        case msg::COMMAND_DONE:
+          Log("run done: " + control->reason().to_string());
+          exit_status_ = 0;
+          return false;
+        case msg::COMMAND_STOP:
+          Log("run stopped: " + control->reason().to_string());
+          exit_status_ = 1;
+          return false;
+        default:
+          return true;
+      }
+    }
+    return true;
+  }
+
+  /// Handles every event in `events`; false once the run is over.
+  bool HandleAll(std::vector<InboxEvent>* events) {
+    bool go_on = true;
+    for (InboxEvent& e : *events) go_on = Handle(e) && go_on;
+    events->clear();
+    return go_on;
+  }
+
+  /// Until every peer's writer is matched and START has arrived. False if the run ended first.
+  bool WaitUntilStarted() {
+    bool ready_sent = false;
+    std::vector<InboxEvent> events;
+    while (!StopRequested()) {
+      if (!HandleAll(&events)) return false;
+      if (!ready_sent && readers_->AllMatched()) {
+        status_->Publish(msg::PROCESS_READY, "matched " + std::to_string(peers_.size()) + " peers");
+        Log("ready: " + std::string(lockstep_ ? "lock-step" : "real-time") + ", " +
+            std::to_string(peers_.size()) + " peers");
+        ready_sent = true;
+      }
+      if (ready_sent && started_) return true;
+      inbox_->WaitAndDrain(Clock::now() + milliseconds(50), &events);
+    }
+    return false;
+  }
+
+  int RunLockstep() {
+    lockstep_agent_ = std::make_unique<runtime::LockstepAgent>(L_, robot_);
+    Publish(lockstep_agent_->Start());
+    for (const runtime::RobotSample& s : early_) lockstep_agent_->Receive(s);
+    early_.clear();
+    status_->Publish(msg::PROCESS_RUNNING);
+    Clock::time_point progressed = Clock::now();
+    bool holding = false;
+    std::vector<InboxEvent> events;
+    while (!StopRequested()) {
+      if (!HandleAll(&events)) return exit_status_;
+      bool advanced = false;
+      while (auto next = lockstep_agent_->TryAdvance()) {
+        Publish(*next);
+        advanced = true;
+      }
+      const Clock::time_point now = Clock::now();
+      if (advanced) {
+        progressed = now;
+        if (holding) {
+          holding = false;
+          Log("resumed at step " + std::to_string(lockstep_agent_->step()));
+          status_->Publish(msg::PROCESS_RUNNING, "", lockstep_agent_->step(), filter_.rejected());
+        }
+      } else if (lockstep_agent_->outside_domain()) {
+        status_->Publish(msg::PROCESS_FAILED, "state outside the domain D of L");
+        Log("failed: state outside the domain D of L");
+        return 1;
+      } else if (!lockstep_agent_->finished() && !holding &&
+                 now - progressed > run_.run.stale_timeout) {
+        holding = true;
+        const int peer = lockstep_agent_->waiting_for();
+        std::ostringstream why;
+        why << "waiting for " << (peer >= 0 ? RobotIds(scenario_)[U(peer)] : "?") << " at step "
+            << lockstep_agent_->step() << " stage " << lockstep_agent_->stage() << " for more than "
+            << run_.run.stale_timeout.count() << " ms";
+        Log("holding: " + why.str());
+        status_->Publish(msg::PROCESS_HOLDING, why.str(), lockstep_agent_->step(),
+                         filter_.rejected());
+      }
+      inbox_->WaitAndDrain(now + milliseconds(100), &events);
+    }
+    return 1;
+  }
+
+  int RunRealtime() {
+    std::vector<core::Vec2> z;
+    core::RobotPositions(scenario_, core::InitialState(scenario_), &z);
+    runtime::SimulatedPlant plant(z[U(robot_)]);
+    const double stale_s = std::chrono::duration<double>(run_.run.stale_timeout).count();
+    runtime::RealtimeAgent agent(L_, robot_, &plant, stale_s, run_.run.time_scale);
+    const auto period = std::chrono::duration_cast<Clock::duration>(
+        std::chrono::duration<double>(1.0 / run_.run.control_rate_hz));
+    const double dt_s = std::chrono::duration<double>(period).count() * run_.run.time_scale;
+    const Clock::time_point start = Clock::now();
+    Publish(agent.Current(0.0));
+    status_->Publish(msg::PROCESS_RUNNING);
+    Clock::time_point next = start + period;
+    bool holding = false;
+    std::uint64_t periods = 0;
+    std::uint64_t missed = 0;
+    std::vector<InboxEvent> events;
+    while (!StopRequested()) {
+      inbox_->WaitAndDrain(next, &events);
+      if (!HandleAll(&events)) break;
+      const Clock::time_point now = Clock::now();
+      if (now < next) continue;
+      const double t_s = std::chrono::duration<double>(now - start).count() * run_.run.time_scale;
+      if (t_s > scenario_.integration.t_max_s) {
+        next = now + period;  // past t_max: keep still, wait for the coordinator's end
+        continue;
+      }
+      const runtime::RealtimeAgent::Tick tick = agent.Step(
+          [&](int peer) -> std::optional<runtime::PeerState> {
+            const auto it = latest_.find(peer);
+            if (it == latest_.end()) return std::nullopt;
+            const double age_s = std::chrono::duration<double>(now - it->second.received).count();
+            // Fresh by age but stale to the filter: its writer was lost (process killed).
+            if (age_s <= stale_s && filter_.IsStale(RobotIds(scenario_)[U(peer)], now)) {
+              return std::nullopt;
+            }
+            return runtime::PeerState{it->second.sample, age_s};
+          },
+          t_s, dt_s);
+      Publish(tick.sample, tick.holding ? dds::Health::kHoldingStale : dds::Health::kOk,
+              tick.reason);
+      if (tick.holding != holding) {
+        holding = tick.holding;
+        Log(holding ? "holding: " + tick.reason : "resumed");
+        status_->Publish(holding ? msg::PROCESS_HOLDING : msg::PROCESS_RUNNING, tick.reason,
+                         tick.sample.step, filter_.rejected());
+      }
+      ++periods;
+      if (now > next + period) {
+        missed += static_cast<std::uint64_t>((now - next) / period);
+        next = now + period;
+      } else {
+        next += period;
+      }
+    }
+    Log("control periods " + std::to_string(periods) + ", missed " + std::to_string(missed));
+    return StopRequested() ? 1 : exit_status_;
+  }
+
+  int Run() {
+    if (!WaitUntilStarted()) return StopRequested() ? 1 : exit_status_;
+    Log("started");
+    const int status = lockstep_ ? RunLockstep() : RunRealtime();
+    status_->Publish(status == 0 ? msg::PROCESS_DONE : msg::PROCESS_FAILED,
+                     status == 0 ? "" : "run ended without success", 0, filter_.rejected());
+    ReportRejections();
+    return status;
+  }
+
+ private:
+  struct Latest {
+    runtime::RobotSample sample;
+    Clock::time_point received;
+  };
+
+  void Publish(const runtime::RobotSample& sample, dds::Health health = dds::Health::kOk,
+               const std::string& reason = "") {
+    // Lock-step keeps every sample: a full history (the slowest reader behind) makes the write
+    // wait up to max_blocking_time; retry until it goes through or the process is stopped.
+    while (!writer_.Publish(sample, health, reason) && !StopRequested()) {
+      Log("state write timed out (a reader is behind); retrying");
+    }
+  }
+
+  void NoteRejection(dds::RejectCause cause, const std::string& topic_robot) {
+    const std::uint64_t n = filter_.rejected(cause);
+    if (n == 1 || n == 10 || n == 100 || n % 1000 == 0) {
+      Log(std::string("rejected ") + std::to_string(n) + " sample(s) on the state topic of " +
+          topic_robot + ": " + dds::ToString(cause));
+    }
+  }
+
+  void ReportRejections() const {
+    std::ostringstream out;
+    out << "admitted " << filter_.accepted() << " peer samples";
+    for (std::size_t c = 0; c < dds::kNumRejectCauses; ++c) {
+      if (filter_.rejected()[c] > 0) {
+        out << ", rejected " << filter_.rejected()[c] << " "
+            << dds::ToString(static_cast<dds::RejectCause>(c));
+      }
+    }
+    Log(out.str());
+  }
+
+  dds::ScenarioAndRun run_;
+  const core::Scenario& scenario_;
+  const int robot_;
+  const std::string id_;
+  const bool lockstep_;
+  const core::LyapunovFunction L_;
+  const dds::TopicQos qos_;
+  StatusWriter* status_;
+  Inbox* inbox_;
+  StateWriter writer_;
+  dds::StateFilter filter_;
+  std::vector<int> peers_;
+  std::unique_ptr<StateReaders> readers_;
+  std::unique_ptr<runtime::LockstepAgent> lockstep_agent_;
+  std::vector<runtime::RobotSample> early_;
+  std::map<int, Latest> latest_;
+  bool started_ = false;
+  int exit_status_ = 1;
+};
+
+}  // namespace
+
+int RunAgent(const AgentOptions& options) {
+  if (!dds::IsValidRobotId(options.robot_id)) {
+    Log("error: --id " + options.robot_id +
+        ": must be 1..64 characters [A-Za-z][A-Za-z0-9_]* (a robot id of the scenario)");
+    return 2;
+  }
+  InstallStopSignals();
+  auto participant = MakeParticipant(options.dds, dds::AgentParticipantName(options.robot_id));
+  Inbox inbox;
+  StatusWriter status(participant, dds::ProcessRole::kAgent, options.robot_id);
+  ControlReaders control(participant, &inbox, /*scenario=*/true, /*control=*/true,
+                         /*status=*/false);
+  status.Publish(msg::PROCESS_JOINED, "waiting for the scenario");
+  Log("joined domain " + std::to_string(participant->domain_id()) + " (" +
+      std::string(dds::ToString(participant->profile())) + " profile); waiting for the scenario");
+
+  std::vector<InboxEvent> pending;
+  std::optional<dds::ScenarioAndRun> run =
+      WaitForScenario(&inbox, Clock::now() + options.scenario_timeout, &pending);
+  if (!run) {
+    if (StopRequested()) return 1;
+    status.Publish(msg::PROCESS_FAILED, "no scenario received");
+    Log("error: no valid scenario within " + std::to_string(options.scenario_timeout.count()) +
+        " s");
+    return 1;
+  }
+  status.set_run_id(run->run.run_id);
+  const int robot = RobotIndex(run->scenario, options.robot_id);
+  if (robot < 0) {
+    const std::string why = "robot " + options.robot_id + " is not in scenario " +
+                            run->scenario.name;
+    status.Publish(msg::PROCESS_FAILED, why);
+    Log("error: " + why);
+    return 2;
+  }
+  Log("scenario " + run->scenario.name + ", run " + std::to_string(run->run.run_id) + ": " +
+      (robot < run->scenario.num_shadowees() ? "shadowee" : "shadower"));
+  Agent agent(participant, std::move(*run), robot, &status, &inbox);
+  std::vector<InboxEvent> early;
+  for (InboxEvent& e : pending) early.push_back(std::move(e));
+  if (!agent.HandleAll(&early)) return 0;
+  return agent.Run();
+}
+
+}  // namespace mocam::services

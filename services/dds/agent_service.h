@@ -1,0 +1,27 @@
+#pragma once
+
+/// @file
+/// `mocam agent --id ROBOT`: one robot as its own process. Takes its role and parameters from
+/// the published scenario, computes its own share of controller (6) from its own state and the
+/// admitted states of the robots it needs (LyapunovFunction::RequiredRobots), advances its
+/// plant, and publishes its state; lock-step or real time as the scenario's run says.
+
+#include <chrono>
+#include <string>
+
+#include "services/dds/service_support.h"
+
+namespace mocam::services {
+
+struct AgentOptions {
+  std::string robot_id;
+  DdsCliOptions dds;
+  /// Give up when no valid scenario naming this robot arrives within this long.
+  std::chrono::seconds scenario_timeout{120};
+};
+
+/// Runs the agent until the coordinator ends the run. Returns the process exit status:
+/// 0 run done, 1 run stopped or failed, 2 bad input (unknown robot, bad scenario).
+int RunAgent(const AgentOptions& options);
+
+}  // namespace mocam::services

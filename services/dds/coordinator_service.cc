@@ -1,0 +1,271 @@
+#include "services/dds/coordinator_service.h"
+
+#include <cstdio>
+#include <random>
+#include <set>
+#include <sstream>
+
+#include "common/core/scenario_error.h"
+#include "common/core/scenario_loader.h"
+#include "common/dds/identity.h"
+#include "common/dds/qos.h"
+#include "common/dds/topics.h"
+#include "services/dds/run_observer.h"
+
+namespace mocam::services {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using std::chrono::milliseconds;
+
+std::int64_t NowUnixNs() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(
+             std::chrono::system_clock::now().time_since_epoch())
+      .count();
+}
+
+dds::RunSettings MakeRunSettings(const CoordinatorOptions& o, const core::Scenario& scenario) {
+  dds::RunSettings run;
+  std::random_device random;
+  run.run_id = (static_cast<std::uint64_t>(random()) << 32) | random() | 1u;
+  if (o.mode == "lockstep") {
+    run.mode = dds::RunMode::kLockstep;
+  } else if (o.mode == "realtime") {
+    run.mode = dds::RunMode::kRealtime;
+  } else {
+    throw core::ScenarioError({}, "--mode", o.mode, "must be lockstep or realtime");
+  }
+  run.control_rate_hz = o.control_rate_hz;
+  run.time_scale = o.time_scale;
+  run.stale_timeout = milliseconds(o.stale_timeout_ms);
+  run.start_unix_ns = NowUnixNs();
+  const std::vector<std::string> errors = dds::ValidateRunSettings(run);
+  if (!errors.empty()) throw core::ScenarioError({}, "run settings", "", errors.front());
+  if (run.mode == dds::RunMode::kLockstep &&
+      scenario.integration.method != core::IntegratorKind::kRk4) {
+    throw core::ScenarioError({scenario.source, 0, 0}, "integration.method", "dopri5",
+                              "a lock-step run integrates with the fixed-step rk4 (an adaptive "
+                              "step cannot be shared by separate processes)");
+  }
+  return run;
+}
+
+class Coordinator {
+ public:
+  Coordinator(const CoordinatorOptions& options, dds::ScenarioAndRun run)
+      : options_(options),
+        run_(std::move(run)),
+        participant_(MakeParticipant(options.dds, dds::ParticipantName(
+                                                      {dds::ProcessRole::kCoordinator, "", ""}))),
+        status_(participant_, dds::ProcessRole::kCoordinator, ""),
+        scenario_writer_(participant_, std::string(dds::kScenarioTopic),
+                         dds::ScenarioQos().writer),
+        control_writer_(participant_, std::string(dds::kRunControlTopic),
+                        dds::RunControlQos().writer),
+        control_readers_(participant_, &inbox_, false, false, /*status=*/true),
+        observer_(run_) {
+    std::vector<int> all;
+    for (int i = 0; i < run_.scenario.num_robots(); ++i) all.push_back(i);
+    state_readers_ = std::make_unique<StateReaders>(participant_, run_.scenario, all,
+                                                    StateQosForRun(run_.run), &inbox_);
+    for (const std::string& id : RobotIds(run_.scenario)) {
+      expected_.insert(dds::AgentParticipantName(id));
+    }
+    if (options.expect_recorder) {
+      expected_.insert(dds::ParticipantName({dds::ProcessRole::kRecorder, "", ""}));
+    }
+    status_.set_run_id(run_.run.run_id);
+  }
+
+  int Run() {
+    scenario_writer_.Write(dds::ToMessage(run_.scenario, run_.run));
+    status_.Publish(msg::PROCESS_RUNNING, "waiting for processes to be ready");
+    Log("published scenario " + run_.scenario.name + " (run " + std::to_string(run_.run.run_id) +
+        ", " + dds::ToString(run_.run.mode) + "), waiting for " +
+        std::to_string(expected_.size()) + " processes");
+    if (!WaitReady()) return 1;
+    Command(msg::COMMAND_START, 0.0, 0, "");
+    start_ = Clock::now();
+    Log("all ready; start");
+    const int status = Watch();
+    if (options_.expect_recorder && status != 2) WaitForRecorder();
+    status_.Publish(msg::PROCESS_DONE, end_reason_);
+    return status;
+  }
+
+ private:
+  void Command(std::uint8_t command, double t, std::uint64_t step, const std::string& reason) {
+    msg::RunControl c;
+    c.run_id(run_.run.run_id);
+    c.sequence_number(++control_sequence_);
+    c.command(command);
+    c.t(t);
+    c.step(step);
+    c.reason(reason.substr(0, 256).c_str());
+    control_writer_.Write(c);
+  }
+
+  /// Handles status and state events; returns false on a stop signal.
+  void Drain(Clock::time_point deadline) {
+    std::vector<InboxEvent> events;
+    inbox_.WaitAndDrain(deadline, &events);
+    for (InboxEvent& e : events) {
+      if (auto* s = std::get_if<msg::ProcessStatus>(&e)) {
+        if (s->run_id() != run_.run.run_id) continue;
+        const std::string name = s->process_name().to_string();
+        if (s->state() == msg::PROCESS_READY) ready_.insert(name);
+        if (s->state() == msg::PROCESS_DONE) done_.insert(name);
+        if (s->state() == msg::PROCESS_FAILED && failed_.insert(name).second) {
+          Log(name + " failed: " + s->reason().to_string());
+        }
+        if (s->state() == msg::PROCESS_HOLDING) Log(name + " holds: " + s->reason().to_string());
+      } else if (auto* a = std::get_if<StateArrival>(&e)) {
+        observer_.OnState(*a);
+      } else if (auto* lost = std::get_if<WriterLost>(&e)) {
+        observer_.OnWriterLost(*lost);
+        Log("robot " + lost->topic_robot_id + " lost (its state writer's liveliness expired)");
+      }
+    }
+  }
+
+  bool WaitReady() {
+    const Clock::time_point t0 = Clock::now();
+    const Clock::time_point deadline = t0 + options_.ready_timeout;
+    while (!StopRequested() && Clock::now() < deadline) {
+      Drain(Clock::now() + milliseconds(50));
+      bool all = state_readers_->AllMatched();
+      for (const std::string& name : expected_) all = all && ready_.count(name) > 0;
+      if (all) {
+        Log("ready check passed after " +
+            std::to_string(std::chrono::duration_cast<milliseconds>(Clock::now() - t0).count()) +
+            " ms");
+        return true;
+      }
+    }
+    std::ostringstream missing;
+    for (const std::string& name : expected_) {
+      if (ready_.count(name) == 0) missing << " " << name;
+    }
+    end_reason_ = "not ready:" + missing.str();
+    Log("error: " + end_reason_);
+    Command(msg::COMMAND_STOP, 0.0, 0, end_reason_);
+    return false;
+  }
+
+  int Watch() {
+    core::RunMonitor monitor(observer_.L());
+    Clock::time_point last_progress = Clock::now();
+    std::map<std::string, Clock::time_point> silent_since;
+    std::vector<core::Vec2> z;
+    while (!StopRequested()) {
+      Drain(Clock::now() + milliseconds(50));
+      const Clock::time_point now = Clock::now();
+      double t = 0.0;
+      std::uint64_t step = 0;
+      bool end = false;
+      if (observer_.lockstep()) {
+        while (auto s = observer_.NextStep()) {
+          core::RobotPositions(run_.scenario, s->x, &z);
+          const core::InstantMeasures& m = monitor.Add(s->t_s, z, observer_.L().Value(z));
+          t = s->t_s;
+          step = s->n;
+          if (observer_.EndsRun(m, s->n, s->t_s)) {
+            end = true;
+            break;
+          }
+        }
+      } else if (auto x = observer_.LatestState()) {
+        t = std::chrono::duration<double>(now - start_).count() * run_.run.time_scale;
+        core::RobotPositions(run_.scenario, *x, &z);
+        end = observer_.EndsRun(monitor.Add(t, z, observer_.L().Value(z)), 0, t);
+      }
+      if (end) {
+        const core::RunSummary& summary = monitor.summary();
+        std::ostringstream why;
+        why << (summary.converged ? "converged" : "t_max reached without convergence")
+            << " at t = " << summary.t_end << " s";
+        end_reason_ = why.str();
+        Command(msg::COMMAND_DONE, summary.t_end, step, end_reason_);
+        Log("done: " + end_reason_ + ", final L = " + std::to_string(summary.final_L));
+        return summary.converged ? 0 : 1;
+      }
+      // Robots gone silent: reported once, stopped after the lost timeout.
+      for (const std::string& id : observer_.filter().StaleRobots(now)) {
+        if (!observer_.filter().LastFresh(id)) continue;  // has not started publishing yet
+        const auto [it, fresh] = silent_since.emplace(id, now);
+        if (fresh) Log("robot " + id + " is silent (no fresh state)");
+        if (now - it->second > options_.lost_timeout) {
+          end_reason_ = "robot " + id + " silent for more than " +
+                        std::to_string(options_.lost_timeout.count()) + " s";
+          Command(msg::COMMAND_STOP, t, step, end_reason_);
+          Log("error: " + end_reason_);
+          return 1;
+        }
+      }
+      for (auto it = silent_since.begin(); it != silent_since.end();) {
+        if (!observer_.filter().IsStale(it->first, now)) {
+          Log("robot " + it->first + " is back");
+          it = silent_since.erase(it);
+        } else {
+          ++it;
+        }
+      }
+      if (!failed_.empty()) {
+        end_reason_ = "a process failed: " + *failed_.begin();
+        Command(msg::COMMAND_STOP, t, step, end_reason_);
+        return 1;
+      }
+      if (now - last_progress > std::chrono::seconds(1)) {
+        last_progress = now;
+        const core::RunSummary& s = monitor.summary();
+        std::printf("progress: t = %.2f / %g s, L = %.6g\n", s.t_end,
+                    run_.scenario.integration.t_max_s, s.final_L);
+        std::fflush(stdout);
+      }
+    }
+    end_reason_ = "stopped by a signal";
+    Command(msg::COMMAND_STOP, 0.0, 0, end_reason_);
+    return 1;
+  }
+
+  void WaitForRecorder() {
+    const std::string recorder = dds::ParticipantName({dds::ProcessRole::kRecorder, "", ""});
+    const Clock::time_point deadline = Clock::now() + std::chrono::seconds(60);
+    while (!StopRequested() && Clock::now() < deadline && done_.count(recorder) == 0 &&
+           failed_.count(recorder) == 0) {
+      Drain(Clock::now() + milliseconds(100));
+    }
+    if (done_.count(recorder) == 0) Log("warning: the recorder did not report done");
+  }
+
+  const CoordinatorOptions& options_;
+  dds::ScenarioAndRun run_;
+  std::shared_ptr<dds::Participant> participant_;
+  Inbox inbox_;
+  StatusWriter status_;
+  dds::Writer<msg::Scenario> scenario_writer_;
+  dds::Writer<msg::RunControl> control_writer_;
+  ControlReaders control_readers_;
+  RunObserver observer_;
+  std::unique_ptr<StateReaders> state_readers_;
+  std::set<std::string> expected_;
+  std::set<std::string> ready_;
+  std::set<std::string> done_;
+  std::set<std::string> failed_;
+  std::uint64_t control_sequence_ = 0;
+  Clock::time_point start_;
+  std::string end_reason_;
+};
+
+}  // namespace
+
+int RunCoordinator(const CoordinatorOptions& options) {
+  dds::ScenarioAndRun run;
+  run.scenario = core::LoadScenarioFile(options.scenario_file);  // ScenarioError → exit 2
+  run.run = MakeRunSettings(options, run.scenario);
+  InstallStopSignals();
+  Coordinator coordinator(options, std::move(run));
+  return coordinator.Run();
+}
+
+}  // namespace mocam::services

@@ -1,0 +1,33 @@
+#pragma once
+
+/// @file
+/// `mocam coordinator FILE`: owns the scenario. Loads and validates it with the core's loader,
+/// publishes it (reliable, transient local: late and restarted processes receive it), waits
+/// until every robot of the scenario — and the recorder — has announced itself ready (a ready
+/// check on their status, never a sleep), starts the run, watches its progress (arrival,
+/// capture, the end of the run, robots gone silent), publishes the end, and exits 0 when the run
+/// converged, 1 when it did not or failed, 2 on bad input. It computes nothing of the law.
+
+#include <chrono>
+#include <optional>
+#include <string>
+
+#include "services/dds/service_support.h"
+
+namespace mocam::services {
+
+struct CoordinatorOptions {
+  std::string scenario_file;
+  DdsCliOptions dds;
+  std::string mode = "lockstep";    ///< lockstep | realtime
+  double control_rate_hz = 50.0;    ///< real time: each agent's control rate
+  double time_scale = 1.0;          ///< real time: scenario seconds per wall second
+  int stale_timeout_ms = 500;       ///< a robot silent this long is stale
+  bool expect_recorder = true;      ///< wait for the recorder's ready and its files
+  std::chrono::seconds ready_timeout{60};  ///< give up when not everyone is ready by then
+  std::chrono::seconds lost_timeout{30};   ///< stop the run when a robot stays silent this long
+};
+
+int RunCoordinator(const CoordinatorOptions& options);
+
+}  // namespace mocam::services

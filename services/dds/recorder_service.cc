@@ -1,0 +1,216 @@
+#include "services/dds/recorder_service.h"
+
+#include <filesystem>
+#include <fstream>
+#include <set>
+
+#include "common/core/scenario_writer.h"
+#include "common/core/simulator.h"
+#include "common/dds/identity.h"
+#include "common/io/figures.h"
+#include "common/io/run_directory.h"
+#include "common/io/summary_json.h"
+#include "common/io/trace_csv.h"
+#include "services/dds/run_observer.h"
+
+namespace mocam::services {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using std::chrono::milliseconds;
+
+class Recorder {
+ public:
+  Recorder(const RecorderOptions& options, std::shared_ptr<dds::Participant> participant,
+           StatusWriter* status, Inbox* inbox, dds::ScenarioAndRun run)
+      : options_(options),
+        run_(std::move(run)),
+        scenario_(run_.scenario),
+        status_(status),
+        inbox_(inbox),
+        observer_(run_),
+        system_(observer_.L()),
+        monitor_(observer_.L()),
+        trace_(io::RunFile(options.out_dir, io::kTraceFileName), scenario_) {
+    std::ofstream(io::RunFile(options.out_dir, io::kScenarioFileName))
+        << core::ScenarioToYaml(scenario_);
+    std::vector<int> all;
+    for (int i = 0; i < scenario_.num_robots(); ++i) all.push_back(i);
+    readers_ = std::make_unique<StateReaders>(participant, scenario_, all,
+                                              StateQosForRun(run_.run), inbox_);
+  }
+
+  int Run() {
+    bool ready_sent = false;
+    bool started = false;
+    std::optional<std::string> end;  // the coordinator's DONE/STOP reason
+    bool stopped = false;
+    const std::size_t stride = core::RecordStride(scenario_.integration);
+    const auto record_period = std::chrono::duration_cast<Clock::duration>(
+        std::chrono::duration<double>(scenario_.integration.record_interval_s /
+                                      run_.run.time_scale));
+    Clock::time_point start{};
+    Clock::time_point next_record{};
+    Clock::time_point end_seen{};
+    std::vector<InboxEvent> events;
+    while (!StopRequested()) {
+      inbox_->WaitAndDrain(Clock::now() + milliseconds(50), &events);
+      for (InboxEvent& e : events) {
+        if (auto* a = std::get_if<StateArrival>(&e)) {
+          observer_.OnState(*a);
+        } else if (auto* lost = std::get_if<WriterLost>(&e)) {
+          observer_.OnWriterLost(*lost);
+        } else if (const auto c = ControlOf(e, run_.run.run_id)) {
+          if (c->command() == msg::COMMAND_START && !started) {
+            started = true;
+            start = Clock::now();
+            next_record = start;
+          } else if (c->command() == msg::COMMAND_DONE || c->command() == msg::COMMAND_STOP) {
+            end = c->reason().to_string();
+            stopped = c->command() == msg::COMMAND_STOP;
+            end_seen = Clock::now();
+          }
+        }
+      }
+      events.clear();
+      if (!ready_sent && readers_->AllMatched()) {
+        status_->Publish(msg::PROCESS_READY, "matched every robot");
+        Log("ready: recording " + std::to_string(scenario_.num_robots()) + " robots into " +
+            options_.out_dir);
+        ready_sent = true;
+      }
+      if (!started || finished_) {
+        if (finished_ && end) break;
+        if (end && !started) break;
+        continue;
+      }
+      if (observer_.lockstep()) {
+        while (!finished_) {
+          const auto step = observer_.NextStep();
+          if (!step) break;
+          RecordStep(step->n, step->t_s, step->x, stride);
+        }
+        // The coordinator ends on the same step; allow its last samples a moment to arrive.
+        if (end && !finished_ && Clock::now() - end_seen > std::chrono::seconds(5)) {
+          stop_reason_ = *end;
+          break;
+        }
+      } else {
+        const Clock::time_point now = Clock::now();
+        if (now >= next_record) {
+          const double t =
+              std::chrono::duration<double>(now - start).count() * run_.run.time_scale;
+          RecordLatest(t, /*last=*/end.has_value());
+          next_record += record_period;
+          if (next_record < now) next_record = now + record_period;
+        }
+        if (end) {
+          const double t =
+              std::chrono::duration<double>(now - start).count() * run_.run.time_scale;
+          RecordLatest(t, /*last=*/true);
+          stop_reason_ = *end;
+          break;
+        }
+      }
+    }
+    trace_.Flush();
+    if (stop_reason_.empty()) stop_reason_ = StopRequested() ? "stopped by a signal" : "ended";
+    WriteSummaryAndFigures();
+    const bool success = monitor_.summary().converged && !stopped && !StopRequested();
+    status_->Publish(msg::PROCESS_DONE, stop_reason_, 0, observer_.filter().rejected());
+    Log("wrote " + std::to_string(trace_.rows_written()) + " rows; " + stop_reason_);
+    return success ? 0 : 1;
+  }
+
+ private:
+  /// Lock-step: measure every committed step, as core::Simulate does, and keep a row every
+  /// `stride` steps and at the end.
+  void RecordStep(std::uint64_t n, double t, const core::StateVector& x, std::size_t stride) {
+    const core::TraceRow row = core::MakeTraceRow(system_, scenario_, t, x);
+    const core::InstantMeasures& m = monitor_.Add(t, row.position, row.L);
+    const bool last = observer_.EndsRun(m, n, t);
+    if (n % stride == 0 || last) trace_.Append(row);
+    if (last) {
+      finished_ = true;
+      stop_reason_ = m.converged() ? "converged" : "t_max";
+    }
+  }
+
+  /// Real time: a row from the latest state of every robot, with the velocities they published.
+  void RecordLatest(double t, bool last) {
+    if (rows_at_t_.count(t) != 0) return;
+    const auto x = observer_.LatestState();
+    if (!x) return;
+    core::TraceRow row = core::MakeTraceRow(system_, scenario_, t, *x);
+    for (const auto& [robot, s] : observer_.latest()) {
+      row.velocity[static_cast<std::size_t>(robot)] = s.velocity;
+      row.input[static_cast<std::size_t>(robot)] = s.input;
+    }
+    monitor_.Add(t, row.position, row.L);
+    trace_.Append(row);
+    rows_at_t_.insert(t);
+    if (last) finished_ = true;
+  }
+
+  void WriteSummaryAndFigures() {
+    io::RunMetadata meta;
+    meta.producer = "recorder";
+    meta.stop_reason = stop_reason_;
+    meta.integration = scenario_.integration;
+    meta.measured_at = observer_.lockstep() ? "integration steps" : "recorded instants";
+    io::WriteJsonFile(io::RunFile(options_.out_dir, io::kSummaryFileName),
+                      io::SummaryJson(monitor_.summary(), scenario_, meta));
+    if (!options_.plot) return;
+    const io::FigureResult figures = io::DrawFigures(
+        options_.out_dir, scenario_,
+        io::ReadTraceCsv(io::RunFile(options_.out_dir, io::kTraceFileName)));
+    if (!figures.message.empty()) Log("figures: " + figures.message);
+  }
+
+  const RecorderOptions& options_;
+  dds::ScenarioAndRun run_;
+  const core::Scenario& scenario_;
+  StatusWriter* status_;
+  Inbox* inbox_;
+  RunObserver observer_;
+  core::ClosedLoopSystem system_;
+  core::RunMonitor monitor_;
+  io::TraceCsvWriter trace_;
+  std::unique_ptr<StateReaders> readers_;
+  std::set<double> rows_at_t_;
+  bool finished_ = false;
+  std::string stop_reason_;
+};
+
+}  // namespace
+
+int RunRecorder(const RecorderOptions& options) {
+  std::error_code ec;
+  std::filesystem::create_directories(options.out_dir, ec);
+  if (ec || !std::filesystem::is_directory(options.out_dir)) {
+    Log("error: --out " + options.out_dir + ": cannot create the directory (" + ec.message() +
+        ")");
+    return 2;
+  }
+  InstallStopSignals();
+  auto participant =
+      MakeParticipant(options.dds, dds::ParticipantName({dds::ProcessRole::kRecorder, "", ""}));
+  Inbox inbox;
+  StatusWriter status(participant, dds::ProcessRole::kRecorder, "");
+  ControlReaders control(participant, &inbox, /*scenario=*/true, /*control=*/true,
+                         /*status=*/false);
+  status.Publish(msg::PROCESS_JOINED, "waiting for the scenario");
+  std::vector<InboxEvent> pending;
+  std::optional<dds::ScenarioAndRun> run =
+      WaitForScenario(&inbox, Clock::now() + options.scenario_timeout, &pending);
+  if (!run) {
+    Log("error: no valid scenario received");
+    return 1;
+  }
+  status.set_run_id(run->run.run_id);
+  for (InboxEvent& e : pending) inbox.Push(std::move(e));  // START may already be among them
+  Recorder recorder(options, participant, &status, &inbox, std::move(*run));
+  return recorder.Run();
+}
+
+}  // namespace mocam::services

@@ -1,0 +1,52 @@
+#include "services/dds/run_observer.h"
+
+#include "common/core/simulator.h"
+
+namespace mocam::services {
+
+RunObserver::RunObserver(const dds::ScenarioAndRun& run)
+    : run_(run),
+      L_(run.scenario),
+      filter_(run.scenario, {run.run.run_id, run.run.stale_timeout, {}}),
+      steps_(run.scenario) {}
+
+bool RunObserver::OnState(const StateArrival& arrival) {
+  const dds::RobotStateSample wire = dds::FromMessage(arrival.data);
+  if (!filter_.Admit(wire, dds::ToOrigin(arrival.meta, arrival.topic_robot_id)).accepted()) {
+    return false;
+  }
+  const runtime::RobotSample sample = FromWire(wire, RobotIndex(run_.scenario, wire.robot_id));
+  if (lockstep()) {
+    steps_.Add(sample);
+  }
+  latest_[sample.robot] = sample;
+  return true;
+}
+
+void RunObserver::OnWriterLost(const WriterLost& lost) { filter_.OnWriterLost(lost.writer); }
+
+std::optional<core::StateVector> RunObserver::LatestState() const {
+  const core::StateLayout layout(run_.scenario);
+  if (static_cast<int>(latest_.size()) < layout.num_robots()) return std::nullopt;
+  core::StateVector x(layout.size(), 0.0);
+  for (const auto& [robot, s] : latest_) {
+    if (layout.is_shadower(robot)) {
+      const int j = robot - layout.num_shadowees();
+      x[layout.r(j)] = s.r;
+      x[layout.theta(j)] = s.theta;
+    } else {
+      x[layout.p(robot)] = s.position.x();
+      x[layout.p(robot) + 1] = s.position.y();
+    }
+  }
+  return x;
+}
+
+bool RunObserver::EndsRun(const core::InstantMeasures& m, std::uint64_t step, double t_s) const {
+  const core::IntegrationOptions& opt = run_.scenario.integration;
+  if (m.converged() && opt.stop_when_converged) return true;
+  if (lockstep()) return step >= core::FixedStepCount(opt);
+  return t_s >= opt.t_max_s;
+}
+
+}  // namespace mocam::services

@@ -1,0 +1,302 @@
+#include "services/dds/service_support.h"
+
+#include <atomic>
+#include <csignal>
+#include <iostream>
+
+#include "common/core/scenario_error.h"
+#include "common/core/scenario_validation.h"
+#include "common/dds/identity.h"
+#include "common/dds/qos.h"
+#include "common/dds/topics.h"
+
+namespace mocam::services {
+namespace {
+
+std::int64_t NowUnixNs() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(
+             std::chrono::system_clock::now().time_since_epoch())
+      .count();
+}
+
+std::size_t U(int i) { return static_cast<std::size_t>(i); }
+
+}  // namespace
+
+void AddDdsOptions(CLI::App& app, DdsCliOptions* options) {
+  app.add_option("--profile", options->profile,
+                 "DDS profile: local (default; loopback + shared memory), lan, discovery-server "
+                 "[env MOCAM_DDS_PROFILE]");
+  app.add_option("--domain", options->domain,
+                 "DDS domain id 0..232 [env MOCAM_DOMAIN_ID, then ROS_DOMAIN_ID, then 0]")
+      ->check(CLI::Range(0, dds::kMaxDomainId));
+  app.add_option("--interface", options->interface,
+                 "network interface for the lan profile [env MOCAM_DDS_INTERFACE]");
+  app.add_option("--discovery-server", options->discovery_server,
+                 "HOST:PORT[;HOST:PORT...] for the discovery-server profile "
+                 "[env MOCAM_DISCOVERY_SERVER]");
+}
+
+std::shared_ptr<dds::Participant> MakeParticipant(const DdsCliOptions& options,
+                                                  const std::string& name) {
+  dds::ParticipantOptions p;
+  if (!options.profile.empty()) {
+    p.profile = dds::ParseProfile(options.profile);
+    if (!p.profile) {
+      throw dds::DdsConfigError("--profile " + options.profile +
+                                ": must be local, lan or discovery-server");
+    }
+  }
+  p.domain_id = options.domain;
+  p.interface = options.interface;
+  p.discovery_server = options.discovery_server;
+  p.name = name;
+  return dds::Participant::Create(p);
+}
+
+std::vector<std::string> RobotIds(const core::Scenario& scenario) {
+  std::vector<std::string> ids;
+  for (const auto& s : scenario.shadowees) ids.push_back(s.id);
+  for (const auto& s : scenario.shadowers) ids.push_back(s.id);
+  return ids;
+}
+
+int RobotIndex(const core::Scenario& scenario, const std::string& id) {
+  const std::vector<std::string> ids = RobotIds(scenario);
+  for (std::size_t i = 0; i < ids.size(); ++i) {
+    if (ids[i] == id) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+dds::RobotStateSample ToWire(const core::Scenario& scenario, const runtime::RobotSample& sample,
+                             bool lockstep) {
+  dds::RobotStateSample w;
+  const bool shadower = sample.robot >= scenario.num_shadowees();
+  w.robot_id = RobotIds(scenario)[U(sample.robot)];
+  w.role = shadower ? dds::RobotRole::kShadower : dds::RobotRole::kShadowee;
+  w.step = sample.step;
+  w.stage = lockstep ? static_cast<std::uint8_t>(sample.stage) : dds::kStageCommitted;
+  w.t = sample.t_s;
+  w.position = sample.position;
+  w.velocity = sample.velocity;
+  w.control = sample.input;
+  w.r = sample.r;
+  w.theta = sample.theta;
+  return w;
+}
+
+runtime::RobotSample FromWire(const dds::RobotStateSample& wire, int robot) {
+  runtime::RobotSample s;
+  s.robot = robot;
+  s.step = wire.step;
+  s.stage = wire.stage == dds::kStageCommitted ? 0 : wire.stage;
+  s.t_s = wire.t;
+  s.position = wire.position;
+  s.velocity = wire.velocity;
+  s.input = wire.control;
+  s.r = wire.r;
+  s.theta = wire.theta;
+  return s;
+}
+
+StateWriter::StateWriter(std::shared_ptr<dds::Participant> participant,
+                         const core::Scenario& scenario, int robot, std::uint64_t run_id,
+                         const dds::TopicQos& qos, bool lockstep)
+    : scenario_(scenario),
+      run_id_(run_id),
+      lockstep_(lockstep),
+      incarnation_(dds::RandomIncarnation()),
+      writer_(std::move(participant), dds::RobotStateTopic(RobotIds(scenario)[U(robot)]),
+              qos.writer) {}
+
+bool StateWriter::Publish(const runtime::RobotSample& sample, dds::Health health,
+                          const std::string& reason) {
+  dds::RobotStateSample w = ToWire(scenario_, sample, lockstep_);
+  w.run_id = run_id_;
+  w.incarnation = incarnation_;
+  w.sequence_number = ++sequence_;
+  w.stamp_unix_ns = NowUnixNs();
+  w.health = health;
+  w.reason = reason.substr(0, 128);
+  return writer_.Write(dds::ToMessage(w));
+}
+
+StatusWriter::StatusWriter(std::shared_ptr<dds::Participant> participant, dds::ProcessRole role,
+                           std::string robot_id)
+    : name_(participant->name()),
+      role_(role),
+      robot_id_(std::move(robot_id)),
+      writer_(participant, std::string(dds::kProcessStatusTopic), dds::ProcessStatusQos().writer) {}
+
+void StatusWriter::Publish(std::uint8_t state, const std::string& reason, std::uint64_t step,
+                           const dds::RejectCounts& rejected) {
+  msg::ProcessStatus status;
+  status.process_name(name_.c_str());
+  status.role(static_cast<std::uint8_t>(role_));
+  status.robot_id(robot_id_.c_str());
+  status.run_id(run_id_);
+  status.state(state);
+  status.reason(reason.substr(0, 256).c_str());
+  status.step(step);
+  status.rejected(dds::ToMessage(rejected));
+  status.stamp_unix_ns(NowUnixNs());
+  writer_.Write(status);
+}
+
+void Inbox::Push(InboxEvent event) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    queue_.push_back(std::move(event));
+  }
+  cv_.notify_one();
+}
+
+void Inbox::WaitAndDrain(std::chrono::steady_clock::time_point deadline,
+                         std::vector<InboxEvent>* out) {
+  std::unique_lock<std::mutex> lock(mutex_);
+  cv_.wait_until(lock, deadline, [&] { return !queue_.empty(); });
+  while (!queue_.empty()) {
+    out->push_back(std::move(queue_.front()));
+    queue_.pop_front();
+  }
+}
+
+StateReaders::StateReaders(std::shared_ptr<dds::Participant> participant,
+                           const core::Scenario& scenario, const std::vector<int>& robots,
+                           const dds::TopicQos& qos, Inbox* inbox) {
+  const std::vector<std::string> all = RobotIds(scenario);
+  for (int i : robots) {
+    const std::string id = all[U(i)];
+    ids_.push_back(id);
+    dds::Reader<msg::RobotState>::Callbacks callbacks;
+    callbacks.on_sample = [inbox, id](const msg::RobotState& data, const dds::SampleMeta& meta) {
+      inbox->Push(StateArrival{data, meta, id});
+    };
+    // A killed process shows as lost liveliness, a clean exit as unmatched: both lose the writer.
+    callbacks.on_writer_lost = [inbox, id](const dds::Guid& writer) {
+      inbox->Push(WriterLost{writer, id});
+    };
+    readers_.push_back(std::make_unique<dds::Reader<msg::RobotState>>(
+        participant, dds::RobotStateTopic(id), qos.reader, std::move(callbacks)));
+  }
+}
+
+bool StateReaders::AllMatched() const {
+  for (const auto& r : readers_) {
+    if (r->matched() == 0) return false;
+  }
+  return true;
+}
+
+std::vector<std::string> StateReaders::Unmatched() const {
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < readers_.size(); ++i) {
+    if (readers_[i]->matched() == 0) out.push_back(ids_[i]);
+  }
+  return out;
+}
+
+ControlReaders::ControlReaders(std::shared_ptr<dds::Participant> participant, Inbox* inbox,
+                               bool scenario, bool control, bool status) {
+  if (scenario) {
+    dds::Reader<msg::Scenario>::Callbacks c;
+    c.on_sample = [inbox](const msg::Scenario& m, const dds::SampleMeta&) { inbox->Push(m); };
+    scenario_reader = std::make_unique<dds::Reader<msg::Scenario>>(
+        participant, std::string(dds::kScenarioTopic), dds::ScenarioQos().reader, std::move(c));
+  }
+  if (control) {
+    dds::Reader<msg::RunControl>::Callbacks c;
+    c.on_sample = [inbox](const msg::RunControl& m, const dds::SampleMeta&) { inbox->Push(m); };
+    control_reader = std::make_unique<dds::Reader<msg::RunControl>>(
+        participant, std::string(dds::kRunControlTopic), dds::RunControlQos().reader,
+        std::move(c));
+  }
+  if (status) {
+    dds::Reader<msg::ProcessStatus>::Callbacks c;
+    c.on_sample = [inbox](const msg::ProcessStatus& m, const dds::SampleMeta&) {
+      inbox->Push(m);
+    };
+    status_reader = std::make_unique<dds::Reader<msg::ProcessStatus>>(
+        participant, std::string(dds::kProcessStatusTopic), dds::ProcessStatusQos().reader,
+        std::move(c));
+  }
+}
+
+dds::TopicQos StateQosForRun(const dds::RunSettings& run) {
+  dds::StateQosOptions options;
+  options.deadline = run.stale_timeout;
+  dds::TopicQos qos = dds::RobotStateQos(options);
+  if (run.mode == dds::RunMode::kLockstep) {
+    // Every stage sample must reach every reader, the recorder included, which does not pace
+    // the agents: keep all, bounded, so that a writer waits for its slowest reliable reader
+    // instead of overwriting a sample that reader has not acknowledged.
+    constexpr std::int32_t kMaxSamples = 512;
+    for (auto* history : {&qos.writer.history(), &qos.reader.history()}) {
+      history->kind = eprosima::fastdds::dds::KEEP_ALL_HISTORY_QOS;
+    }
+    for (auto* limits : {&qos.writer.resource_limits(), &qos.reader.resource_limits()}) {
+      limits->max_samples = kMaxSamples;
+      limits->max_instances = 1;
+      limits->max_samples_per_instance = kMaxSamples;
+      limits->allocated_samples = 64;
+    }
+    qos.writer.reliability().max_blocking_time = dds::ToDuration(std::chrono::seconds(1));
+  }
+  return qos;
+}
+
+std::optional<dds::ScenarioAndRun> WaitForScenario(Inbox* inbox,
+                                                   std::chrono::steady_clock::time_point deadline,
+                                                   std::vector<InboxEvent>* pending) {
+  std::vector<InboxEvent> events;
+  while (!StopRequested() && std::chrono::steady_clock::now() < deadline) {
+    events.clear();
+    inbox->WaitAndDrain(
+        std::min(deadline, std::chrono::steady_clock::now() + std::chrono::milliseconds(100)),
+        &events);
+    std::optional<dds::ScenarioAndRun> found;
+    for (InboxEvent& e : events) {
+      if (const auto* m = std::get_if<msg::Scenario>(&e)) {
+        try {
+          dds::ScenarioAndRun run = dds::FromMessage(*m);
+          core::ValidateScenario(run.scenario);
+          const std::vector<std::string> errors = dds::ValidateRunSettings(run.run);
+          if (!errors.empty()) throw std::invalid_argument(errors.front());
+          found = std::move(run);
+        } catch (const std::exception& error) {
+          Log(std::string("rejected a scenario sample: ") + error.what());
+        }
+      } else {
+        pending->push_back(std::move(e));
+      }
+    }
+    if (found) return found;
+  }
+  return std::nullopt;
+}
+
+std::optional<msg::RunControl> ControlOf(const InboxEvent& event, std::uint64_t run_id) {
+  const auto* c = std::get_if<msg::RunControl>(&event);
+  if (c == nullptr || c->run_id() != run_id) return std::nullopt;
+  return *c;
+}
+
+namespace {
+std::atomic<bool> g_stop{false};
+extern "C" void OnStopSignal(int) { g_stop.store(true); }
+}  // namespace
+
+void InstallStopSignals() {
+  struct sigaction action {};
+  action.sa_handler = OnStopSignal;
+  sigemptyset(&action.sa_mask);
+  sigaction(SIGINT, &action, nullptr);
+  sigaction(SIGTERM, &action, nullptr);
+}
+
+bool StopRequested() { return g_stop.load(); }
+
+void Log(const std::string& line) { std::cerr << line << std::endl; }
+
+}  // namespace mocam::services

@@ -1,0 +1,169 @@
+#pragma once
+
+/// @file
+/// What every DDS service of mocam shares: the command-line options that choose the DDS
+/// profile and domain, participant creation, robot ids ↔ indices, the runtime ↔ wire form of a
+/// robot state, and an inbox that moves samples from Fast DDS threads to the service's own
+/// thread (where the admission filter and the control law run, single-threaded).
+
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <condition_variable>
+#include <deque>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "common/core/scenario.h"
+#include "common/dds/conversions.h"
+#include "common/dds/identity.h"
+#include "common/dds/participant.h"
+#include "common/dds/reader.h"
+#include "common/dds/state_filter.h"
+#include "common/dds/writer.h"
+#include "common/runtime/robot_sample.h"
+
+namespace mocam::services {
+
+/// --profile, --domain, --interface, --discovery-server (each falls back to the environment:
+/// MOCAM_DDS_PROFILE, MOCAM_DOMAIN_ID / ROS_DOMAIN_ID, MOCAM_DDS_INTERFACE,
+/// MOCAM_DISCOVERY_SERVER; docs/DDS.md).
+struct DdsCliOptions {
+  std::string profile;
+  std::optional<int> domain;
+  std::string interface;
+  std::string discovery_server;
+};
+void AddDdsOptions(CLI::App& app, DdsCliOptions* options);
+
+/// Creates the participant `name` (e.g. "mocam/agent/prey"). Throws dds::DdsConfigError.
+std::shared_ptr<dds::Participant> MakeParticipant(const DdsCliOptions& options,
+                                                  const std::string& name);
+
+/// Robot ids in index order (shadowees, then shadowers).
+std::vector<std::string> RobotIds(const core::Scenario& scenario);
+/// Index of robot `id`, or −1.
+int RobotIndex(const core::Scenario& scenario, const std::string& id);
+
+/// Wire form of a runtime sample. Lock-step stages map to wire stages 0..3 (stage 0 is the
+/// committed x_n); a real-time sample is kStageCommitted.
+dds::RobotStateSample ToWire(const core::Scenario& scenario, const runtime::RobotSample& sample,
+                             bool lockstep);
+/// Runtime form of an admitted wire sample of robot `robot`.
+runtime::RobotSample FromWire(const dds::RobotStateSample& wire, int robot);
+
+/// Publishes one robot's states with the header fields (run, incarnation, sequence, stamp).
+class StateWriter {
+ public:
+  StateWriter(std::shared_ptr<dds::Participant> participant, const core::Scenario& scenario,
+              int robot, std::uint64_t run_id, const dds::TopicQos& qos, bool lockstep);
+  /// Returns false if Fast DDS refused the sample.
+  bool Publish(const runtime::RobotSample& sample, dds::Health health = dds::Health::kOk,
+               const std::string& reason = "");
+  std::size_t matched() const { return writer_.matched(); }
+
+ private:
+  const core::Scenario& scenario_;
+  std::uint64_t run_id_;
+  bool lockstep_;
+  std::uint64_t incarnation_;
+  std::uint64_t sequence_ = 0;
+  dds::Writer<msg::RobotState> writer_;
+};
+
+/// Publishes this process's ProcessStatus.
+class StatusWriter {
+ public:
+  StatusWriter(std::shared_ptr<dds::Participant> participant, dds::ProcessRole role,
+               std::string robot_id);
+  void Publish(std::uint8_t state, const std::string& reason = "", std::uint64_t step = 0,
+               const dds::RejectCounts& rejected = {});
+  void set_run_id(std::uint64_t run_id) { run_id_ = run_id; }
+
+ private:
+  std::string name_;
+  dds::ProcessRole role_;
+  std::string robot_id_;
+  std::uint64_t run_id_ = 0;
+  dds::Writer<msg::ProcessStatus> writer_;
+};
+
+/// A state sample as it arrived, before admission.
+struct StateArrival {
+  msg::RobotState data;
+  dds::SampleMeta meta;
+  std::string topic_robot_id;
+};
+/// A writer of a robot's state topic lost liveliness (killed process, cut link).
+struct WriterLost {
+  dds::Guid writer;
+  std::string topic_robot_id;
+};
+
+using InboxEvent = std::variant<StateArrival, WriterLost, msg::RunControl, msg::Scenario,
+                                msg::ProcessStatus>;
+
+/// Thread-safe queue of events from Fast DDS listener threads to the service thread.
+class Inbox {
+ public:
+  void Push(InboxEvent event);
+  /// Waits until an event is queued or `deadline`; moves every queued event to `out`.
+  void WaitAndDrain(std::chrono::steady_clock::time_point deadline, std::vector<InboxEvent>* out);
+
+ private:
+  std::mutex mutex_;
+  std::condition_variable cv_;
+  std::deque<InboxEvent> queue_;
+};
+
+/// Readers of the state topics of `robots`, each feeding `inbox`.
+class StateReaders {
+ public:
+  StateReaders(std::shared_ptr<dds::Participant> participant, const core::Scenario& scenario,
+               const std::vector<int>& robots, const dds::TopicQos& qos, Inbox* inbox);
+  /// True once every reader is matched with at least one writer.
+  bool AllMatched() const;
+  /// Ids of the robots whose readers have no writer matched.
+  std::vector<std::string> Unmatched() const;
+
+ private:
+  std::vector<std::string> ids_;
+  std::vector<std::unique_ptr<dds::Reader<msg::RobotState>>> readers_;
+};
+
+/// Reader of the scenario, run control and status topics feeding `inbox` (each optional).
+struct ControlReaders {
+  ControlReaders(std::shared_ptr<dds::Participant> participant, Inbox* inbox, bool scenario,
+                 bool control, bool status);
+  std::unique_ptr<dds::Reader<msg::Scenario>> scenario_reader;
+  std::unique_ptr<dds::Reader<msg::RunControl>> control_reader;
+  std::unique_ptr<dds::Reader<msg::ProcessStatus>> status_reader;
+};
+
+/// State topic QoS for a run: lock-step keeps every sample (KEEP_ALL, bounded, writers wait
+/// for the slowest reliable reader — the recorder needs every stage), real time keeps the last.
+dds::TopicQos StateQosForRun(const dds::RunSettings& run);
+
+/// Waits for a valid scenario (converted and checked with core::ValidateScenario); a bad one is
+/// logged and ignored. Other events that arrive meanwhile are appended to `pending` in order.
+/// nullopt on timeout or a stop signal.
+std::optional<dds::ScenarioAndRun> WaitForScenario(Inbox* inbox,
+                                                   std::chrono::steady_clock::time_point deadline,
+                                                   std::vector<InboxEvent>* pending);
+
+/// The run-control command of `run_id` in `event`, if it is one.
+std::optional<msg::RunControl> ControlOf(const InboxEvent& event, std::uint64_t run_id);
+
+/// SIGINT and SIGTERM set a flag that the service loops poll (they wake at least every 100 ms),
+/// so a service always leaves through its destructors: DDS entities deleted, shared-memory
+/// files removed.
+void InstallStopSignals();
+bool StopRequested();
+
+/// Line on stderr, prefixed with the process name (the launcher adds its own prefix).
+void Log(const std::string& line);
+
+}  // namespace mocam::services

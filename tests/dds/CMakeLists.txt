@@ -1,0 +1,31 @@
+# tests/dds: the DDS layer. Pure units run without a participant; the DDS tests use the local
+# (confined) profile, each on its own domain id (150..179, see dds_test_support.h and
+# docs/DDS.md), and check at the end that their sockets were on loopback and that no file of
+# theirs is left in /dev/shm.
+add_library(mocam_dds_test_support STATIC dds_test_support.cc)
+target_link_libraries(mocam_dds_test_support PUBLIC mocam_dds GTest::gtest PRIVATE mocam_warnings)
+
+# No DDS at all (not even the generated types).
+foreach(name identity_test participant_options_test sender_registry_test state_filter_test
+             topics_test)
+  mocam_add_test(${name} SOURCES ${name}.cc LIBS mocam_dds_logic LABELS unit)
+endforeach()
+
+# Generated types and CDR, but no participant.
+mocam_add_test(conversions_test SOURCES conversions_test.cc LIBS mocam_dds_test_support
+               LABELS unit)
+
+# Participants on loopback.
+foreach(name participant_test pubsub_test)
+  mocam_add_test(${name} SOURCES ${name}.cc LIBS mocam_dds_test_support LABELS dds)
+endforeach()
+
+add_executable(dds_test_child dds_test_child.cc)
+target_link_libraries(dds_test_child PRIVATE mocam_dds mocam_warnings)
+set_target_properties(dds_test_child PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+mocam_add_test(multiprocess_test SOURCES multiprocess_test.cc LIBS mocam_dds_test_support
+               LABELS dds)
+target_compile_definitions(multiprocess_test
+                           PRIVATE MOCAM_DDS_TEST_CHILD="$<TARGET_FILE:dds_test_child>"
+                                   MOCAM_DDS_PROFILES_SOURCE_DIR="${PROJECT_SOURCE_DIR}/deploy/profiles")
+add_dependencies(multiprocess_test dds_test_child)

@@ -1,0 +1,248 @@
+// Scenario and robot-state conversions to the wire types and back: exact, also through CDR.
+// No participant is created.
+
+#include "common/dds/conversions.h"
+
+#include <fastrtps/rtps/common/SerializedPayload.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <limits>
+
+#include "common/dds/message_types.h"
+#include "tests/dds/dds_test_support.h"
+#include "tests/support/paper_scenarios.h"
+
+namespace mocam::dds {
+namespace {
+
+// Bitwise equality: distinguishes -0.0 from 0.0 and would catch any recomputation.
+bool Same(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+#define EXPECT_SAME(a, b) EXPECT_TRUE(Same((a), (b))) << #a " = " << (a) << ", " #b " = " << (b)
+
+void ExpectSameVec(const core::Vec2& a, const core::Vec2& b) {
+  EXPECT_SAME(a.x(), b.x());
+  EXPECT_SAME(a.y(), b.y());
+}
+
+void ExpectSameGains(const core::Gains& a, const core::Gains& b) {
+  EXPECT_SAME(a.alpha, b.alpha);
+  EXPECT_SAME(a.beta, b.beta);
+  EXPECT_SAME(a.gamma, b.gamma);
+  ExpectSameVec(a.delta, b.delta);
+}
+
+void ExpectSameMaxSpeed(const std::optional<double>& a, const std::optional<double>& b) {
+  ASSERT_EQ(a.has_value(), b.has_value());
+  if (a) {
+    EXPECT_SAME(*a, *b);
+  }
+}
+
+void ExpectSameScenario(const core::Scenario& a, const core::Scenario& b) {
+  EXPECT_EQ(a.version, b.version);
+  EXPECT_EQ(a.name, b.name);
+  EXPECT_EQ(a.description, b.description);
+  EXPECT_EQ(a.source, b.source);
+  ASSERT_EQ(a.shadowees.size(), b.shadowees.size());
+  for (std::size_t k = 0; k < a.shadowees.size(); ++k) {
+    SCOPED_TRACE("shadowee " + std::to_string(k));
+    const auto& x = a.shadowees[k];
+    const auto& y = b.shadowees[k];
+    EXPECT_EQ(x.id, y.id);
+    ExpectSameVec(x.initial_position, y.initial_position);
+    ExpectSameVec(x.target, y.target);
+    EXPECT_SAME(x.target_radius, y.target_radius);
+    ExpectSameGains(x.gains, y.gains);
+    EXPECT_SAME(x.safety_radius, y.safety_radius);
+    ExpectSameMaxSpeed(x.max_speed, y.max_speed);
+  }
+  ASSERT_EQ(a.shadowers.size(), b.shadowers.size());
+  for (std::size_t j = 0; j < a.shadowers.size(); ++j) {
+    SCOPED_TRACE("shadower " + std::to_string(j));
+    const auto& x = a.shadowers[j];
+    const auto& y = b.shadowers[j];
+    EXPECT_EQ(x.id, y.id);
+    ExpectSameVec(x.focal_point, y.focal_point);
+    EXPECT_EQ(x.chases, y.chases);
+    EXPECT_SAME(x.initial_r, y.initial_r);
+    EXPECT_SAME(x.initial_theta, y.initial_theta);
+    ExpectSameGains(x.gains, y.gains);
+    EXPECT_SAME(x.safety_radius, y.safety_radius);
+    ExpectSameMaxSpeed(x.max_speed, y.max_speed);
+  }
+  ASSERT_EQ(a.obstacles.size(), b.obstacles.size());
+  for (std::size_t l = 0; l < a.obstacles.size(); ++l) {
+    EXPECT_EQ(a.obstacles[l].id, b.obstacles[l].id);
+    ExpectSameVec(a.obstacles[l].center, b.obstacles[l].center);
+    EXPECT_SAME(a.obstacles[l].radius, b.obstacles[l].radius);
+  }
+  EXPECT_SAME(a.eta, b.eta);
+  EXPECT_SAME(a.capture_radius, b.capture_radius);
+  EXPECT_EQ(a.integration.method, b.integration.method);
+  EXPECT_SAME(a.integration.step_s, b.integration.step_s);
+  EXPECT_SAME(a.integration.t_max_s, b.integration.t_max_s);
+  EXPECT_SAME(a.integration.record_interval_s, b.integration.record_interval_s);
+  EXPECT_SAME(a.integration.abs_tol, b.integration.abs_tol);
+  EXPECT_SAME(a.integration.rel_tol, b.integration.rel_tol);
+  EXPECT_EQ(a.integration.stop_when_converged, b.integration.stop_when_converged);
+}
+
+// Serialises `m` to CDR and back, as a DataWriter and a DataReader would.
+template <typename Msg, typename PubSubType = typename MessageTraits<Msg>::PubSubType>
+Msg ThroughCdr(const Msg& m) {
+  PubSubType type;
+  eprosima::fastrtps::rtps::SerializedPayload_t payload(
+      static_cast<std::uint32_t>(type.getSerializedSizeProvider(const_cast<Msg*>(&m))()));
+  EXPECT_TRUE(type.serialize(const_cast<Msg*>(&m), &payload));
+  Msg out;
+  EXPECT_TRUE(type.deserialize(&payload, &out));
+  return out;
+}
+
+RunSettings SomeRun() {
+  RunSettings run;
+  run.run_id = 0xfedcba9876543210ULL;
+  run.mode = RunMode::kRealtime;
+  run.control_rate_hz = 33.3;
+  run.time_scale = 2.5;
+  run.stale_timeout = std::chrono::milliseconds(750);
+  run.start_unix_ns = 1796000000123456789LL;
+  return run;
+}
+
+TEST(ScenarioConversion, RoundTripIsExact) {
+  const core::Scenario s = test::RichScenario();
+  const RunSettings run = SomeRun();
+  const ScenarioAndRun back = FromMessage(ToMessage(s, run));
+  ExpectSameScenario(s, back.scenario);
+  EXPECT_EQ(back.run, run);
+}
+
+TEST(ScenarioConversion, RoundTripThroughCdrIsExact) {
+  const core::Scenario s = test::RichScenario();
+  const RunSettings run = SomeRun();
+  const ScenarioAndRun back = FromMessage(ThroughCdr(ToMessage(s, run)));
+  ExpectSameScenario(s, back.scenario);
+  EXPECT_EQ(back.run, run);
+}
+
+TEST(ScenarioConversion, PaperScenariosRoundTrip) {
+  for (const core::Scenario& s : {testing::PaperScenario1(), testing::PaperScenario2()}) {
+    SCOPED_TRACE(s.name);
+    const ScenarioAndRun back = FromMessage(ThroughCdr(ToMessage(s, RunSettings{})));
+    ExpectSameScenario(s, back.scenario);
+    EXPECT_EQ(back.run, RunSettings{});
+  }
+}
+
+TEST(ScenarioConversion, ChasesTravelsAsTheShadoweeId) {
+  const core::Scenario s = test::RichScenario();
+  const msg::Scenario m = ToMessage(s, RunSettings{});
+  EXPECT_EQ(m.shadowers()[2].chases().to_string(), "prey_2");
+  EXPECT_EQ(m.shadowers()[3].chases().to_string(), "prey_0");
+}
+
+TEST(ScenarioConversion, RefusesWhatTheWireCannotCarry) {
+  core::Scenario s = testing::PaperScenario1();
+  s.shadowers[0].chases = 1;  // out of range
+  EXPECT_THROW(ToMessage(s, RunSettings{}), ConversionError);
+  s.shadowers[0].chases = -1;
+  EXPECT_THROW(ToMessage(s, RunSettings{}), ConversionError);
+
+  s = testing::PaperScenario1();
+  s.shadowees[0].id = std::string(64, 'a');  // exactly the bound: fine
+  EXPECT_NO_THROW(ToMessage(s, RunSettings{}));
+  s.shadowees[0].id = std::string(65, 'a');  // fixed_string would truncate silently
+  try {
+    ToMessage(s, RunSettings{});
+    FAIL() << "expected ConversionError";
+  } catch (const ConversionError& e) {
+    EXPECT_NE(std::string(e.what()).find("shadowees[0].id"), std::string::npos) << e.what();
+  }
+
+  RunSettings run;
+  run.stale_timeout = std::chrono::milliseconds(std::int64_t{1} << 33);
+  EXPECT_THROW(ToMessage(testing::PaperScenario1(), run), ConversionError);
+}
+
+TEST(ScenarioConversion, RefusesMessagesThatDescribeNoModel) {
+  msg::Scenario m = ToMessage(testing::PaperScenario1(), RunSettings{});
+  msg::Scenario bad = m;
+  bad.shadowers()[0].chases("nobody");
+  EXPECT_THROW(FromMessage(bad), ConversionError);
+  bad = m;
+  bad.mode(7);
+  EXPECT_THROW(FromMessage(bad), ConversionError);
+  bad = m;
+  bad.integration().method(9);
+  EXPECT_THROW(FromMessage(bad), ConversionError);
+}
+
+RobotStateSample SomeState() {
+  RobotStateSample s;
+  s.robot_id = "hunter3";
+  s.role = RobotRole::kShadower;
+  s.run_id = 42;
+  s.incarnation = 0x0123456789abcdefULL;
+  s.sequence_number = 77;
+  s.step = 1234;
+  s.stage = 2;
+  s.t = 12.34;
+  s.position = {1.0 / 3.0, -0.0};
+  s.velocity = {std::numeric_limits<double>::denorm_min(), -7.5};
+  s.control = {1e300, -1e-300};
+  s.r = 9.875;
+  s.theta = -M_PI;
+  s.stamp_unix_ns = -5;
+  s.health = Health::kHoldingStale;
+  s.reason = "peer prey_1 stale (612 ms)";
+  return s;
+}
+
+TEST(RobotStateConversion, RoundTripIsExact) {
+  const RobotStateSample s = SomeState();
+  const RobotStateSample back = FromMessage(ThroughCdr(ToMessage(s)));
+  EXPECT_EQ(back, s);
+  EXPECT_SAME(back.position.y(), -0.0);
+}
+
+TEST(RobotStateConversion, NonFiniteValuesSurviveTheWireForTheFilterToReject) {
+  RobotStateSample s = SomeState();
+  s.t = std::numeric_limits<double>::quiet_NaN();
+  s.r = std::numeric_limits<double>::infinity();
+  const RobotStateSample back = FromMessage(ThroughCdr(ToMessage(s)));
+  EXPECT_TRUE(std::isnan(back.t));
+  EXPECT_TRUE(std::isinf(back.r));
+}
+
+TEST(RobotStateConversion, OutOfRangeEnumsAreKept) {
+  msg::RobotState m = ToMessage(SomeState());
+  m.role(9);
+  m.health(200);
+  const RobotStateSample back = FromMessage(m);
+  EXPECT_EQ(static_cast<int>(back.role), 9);
+  EXPECT_EQ(static_cast<int>(back.health), 200);
+}
+
+TEST(RobotStateConversion, RefusesOverlongStrings) {
+  RobotStateSample s = SomeState();
+  s.reason = std::string(129, 'x');
+  EXPECT_THROW(ToMessage(s), ConversionError);
+  s.reason = std::string(128, 'x');
+  EXPECT_NO_THROW(ToMessage(s));
+  s.robot_id = std::string(65, 'r');
+  EXPECT_THROW(ToMessage(s), ConversionError);
+}
+
+TEST(RejectCountsConversion, RoundTrip) {
+  RejectCounts c{};
+  for (std::size_t i = 0; i < c.size(); ++i) c[i] = 100 + i;
+  EXPECT_EQ(
+      FromMessage(ThroughCdr<msg::RejectCounters, msg::RejectCountersPubSubType>(ToMessage(c))), c);
+}
+
+}  // namespace
+}  // namespace mocam::dds
