@@ -1,0 +1,185 @@
+// The measures of a run (common/core/measures.h, MATH.md D) on hand-computed cases.
+
+#include "common/core/measures.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "tests/support/paper_scenarios.h"
+
+namespace mocam::core {
+namespace {
+
+// Tolerance of hand-computed distances: a few ulps of the 10–30 m involved.
+constexpr double kTol = 1e-13;
+
+TEST(CclDeviationTest, HandComputedCases) {
+  // Line through (0, 0) and (1, 0) is the x axis: the distance of (3, 4) is 4.
+  EXPECT_NEAR(CclDeviation({0, 0}, {1, 0}, {3, 4}), 4.0, kTol);
+  // Line y = x through (1, 1) and (2, 2): (1, 2) is 1/√2 away.
+  EXPECT_NEAR(CclDeviation({1, 1}, {2, 2}, {1, 2}), 1.0 / std::sqrt(2.0), kTol);
+  // On the line: beyond p, between f and p, and behind f (a line, not a ray).
+  EXPECT_NEAR(CclDeviation({0, 0}, {2, 1}, {4, 2}), 0.0, kTol);
+  EXPECT_NEAR(CclDeviation({0, 0}, {2, 1}, {1, 0.5}), 0.0, kTol);
+  EXPECT_NEAR(CclDeviation({0, 0}, {2, 1}, {-2, -1}), 0.0, kTol);
+  // Either side of the line gives the same (unsigned) distance.
+  EXPECT_NEAR(CclDeviation({0, 0}, {1, 0}, {3, -4}), 4.0, kTol);
+  // p = f: no line; the distance from f is returned, |(4, 5) − (1, 1)| = 5.
+  EXPECT_NEAR(CclDeviation({1, 1}, {1, 1}, {4, 5}), 5.0, kTol);
+  // A rotated, shifted frame: q = f + 4 e(0.3) + 2.5 e⊥(0.3) is 2.5 from the line along e(0.3).
+  const Vec2 f(10.0, -3.0);
+  const Vec2 p = f + 7.0 * UnitVector(0.3);
+  const Vec2 q = f + 4.0 * UnitVector(0.3) + 2.5 * UnitNormal(0.3);
+  EXPECT_NEAR(CclDeviation(f, p, q), 2.5, kTol);
+  // The paper's scenario 1 start: q = (10, 0) on the line from (0, 0) to (25, 0).
+  EXPECT_EQ(CclDeviation({0, 0}, {25, 0}, {10, 0}), 0.0);
+}
+
+// Two shadowees and two shadowers, one obstacle, safety radii; every expected value by hand.
+Scenario HandScenario() {
+  Scenario s;
+  Shadowee a;  // robot 0
+  a.target = {0, 0};
+  a.target_radius = 0.5;
+  a.safety_radius = 0.2;
+  Shadowee b;  // robot 1
+  b.target = {20, 0};
+  b.target_radius = 1.0;
+  Shadower c;  // robot 2, chases a
+  c.focal_point = {0, -10};
+  c.chases = 0;
+  c.safety_radius = 0.1;
+  Shadower d;  // robot 3, chases b
+  d.focal_point = {20, -10};
+  d.chases = 1;
+  s.shadowees = {a, b};
+  s.shadowers = {c, d};
+  s.obstacles = {{"rock", {10, 0}, 2.0}};
+  s.eta = 1.0;
+  s.capture_radius = 0.5;
+  return s;
+}
+
+TEST(MeasureTest, InstantMeasuresByHand) {
+  const Scenario s = HandScenario();
+  const LyapunovFunction L(s);
+  // a at (0.3, 0.3), b at (23, 4), c at (0, −2), d at (20, −6).
+  const std::vector<Vec2> z{{0.3, 0.3}, {23, 4}, {0, -2}, {20, -6}};
+  const InstantMeasures m = Measure(L, z);
+  ASSERT_EQ(m.target_distance.size(), 2u);
+  EXPECT_NEAR(m.target_distance[0], std::sqrt(0.18), kTol);  // |(0.3, 0.3)| ≤ 0.5: arrived
+  EXPECT_NEAR(m.target_distance[1], 5.0, kTol);              // |(3, 4)| > 1: not arrived
+  EXPECT_FALSE(m.all_arrived);
+  ASSERT_EQ(m.capture_distance.size(), 2u);
+  EXPECT_NEAR(m.capture_distance[0], std::sqrt(0.09 + 5.29), kTol);  // |(−0.3, −2.3)|
+  EXPECT_NEAR(m.capture_distance[1], std::sqrt(9.0 + 100.0), kTol);  // |(−3, −10)|
+  EXPECT_FALSE(m.all_captured);
+  EXPECT_FALSE(m.converged());
+  // c: line from (0, −10) along (0.3, 10.3), q − f = (0, 8): |0.3·8 − 10.3·0| / √(0.09 + 106.09).
+  EXPECT_NEAR(m.ccl_deviation[0], 2.4 / std::sqrt(106.18), kTol);
+  // d: line from (20, −10) along (3, 14), q − f = (0, 4): 12 / √205.
+  EXPECT_NEAR(m.ccl_deviation[1], 12.0 / std::sqrt(205.0), kTol);
+  // Obstacle (10, 0), radius 2, minus each robot's safety radius.
+  EXPECT_NEAR(m.obstacle_clearance[0], std::sqrt(9.7 * 9.7 + 0.09) - 2.0 - 0.2, kTol);
+  EXPECT_NEAR(m.obstacle_clearance[1], std::sqrt(185.0) - 2.0, kTol);
+  EXPECT_NEAR(m.obstacle_clearance[2], std::sqrt(104.0) - 2.0 - 0.1, kTol);
+  EXPECT_NEAR(m.obstacle_clearance[3], std::sqrt(136.0) - 2.0, kTol);
+  // Avoiding pairs (0,1) (0,3) (1,2) (2,3); (0,2), (1,3) are shadower-and-own-shadowee.
+  // |c − d| − 0.1 = √416 − 0.1 ≈ 20.30 is the smallest ((0,3): √427.78 − 0.2 ≈ 20.48).
+  EXPECT_NEAR(m.robot_clearance, std::sqrt(416.0) - 0.1, kTol);
+
+  // Converged: both shadowees inside their disks, both shadowers within 0.5 m of theirs.
+  const InstantMeasures done = Measure(L, {{0.1, 0.0}, {20.5, 0.5}, {0.1, -0.3}, {20.5, 0.1}});
+  EXPECT_TRUE(done.all_arrived);
+  EXPECT_TRUE(done.all_captured);
+  EXPECT_TRUE(done.converged());
+}
+
+TEST(MeasureTest, NoObstaclesNoPairsGiveInfiniteClearance) {
+  const Scenario s = testing::PaperScenario1();
+  const LyapunovFunction L(s);
+  const InstantMeasures m = Measure(L, {{25, 0}, {10, 0}});
+  EXPECT_TRUE(std::isinf(m.obstacle_clearance[0]));
+  EXPECT_TRUE(std::isinf(m.robot_clearance));
+}
+
+// RunMonitor over a hand-made sequence of the paper's scenario 1 geometry (target (20, 25),
+// radius 0.5, f = (0, 0), capture radius 0.5) plus an obstacle at (10, 10), radius 1.
+TEST(RunMonitorTest, HandMadeSequence) {
+  Scenario s = testing::PaperScenario1();
+  s.obstacles = {{"rock", {10, 10}, 1.0}};
+  const LyapunovFunction L(s);
+  RunMonitor monitor(L, 1e-12);
+  struct Instant {
+    double t;
+    Vec2 p, q;
+    double L;
+  };
+  const std::vector<Instant> run{
+      {0.0, {25, 0}, {10, 0}, 100.0},
+      {1.0, {21, 20}, {15, 14}, 50.0},
+      {2.0, {20.3, 25}, {20, 24.2}, 10.0},  // arrives: |p − τ| = 0.3; |q − p| = √0.73
+      {3.0, {20, 25.1}, {20, 24.8}, 10.0 + 5e-12},  // captured: 0.3; L rises within 1e-12·L
+      {4.0, {20, 25.8}, {20, 25.6}, 12.0},          // leaves the disk (0.8); L rises by 2
+      {5.0, {20, 25}, {20, 25.1}, 1.0},             // back in, captured: converged
+  };
+  std::vector<bool> converged;
+  for (const Instant& i : run) converged.push_back(monitor.Add(i.t, {i.p, i.q}, i.L).converged());
+  EXPECT_EQ(converged, (std::vector<bool>{false, false, false, true, false, true}));
+
+  const RunSummary& sum = monitor.summary();
+  EXPECT_EQ(sum.instants, 6u);
+  EXPECT_EQ(sum.t_end, 5.0);
+  EXPECT_EQ(sum.final_L, 1.0);
+  EXPECT_TRUE(sum.converged);
+  ASSERT_EQ(sum.arrival_time.size(), 1u);
+  ASSERT_EQ(sum.capture_time.size(), 1u);
+  ASSERT_TRUE(sum.arrival_time[0].has_value());
+  ASSERT_TRUE(sum.capture_time[0].has_value());
+  EXPECT_EQ(*sum.arrival_time[0], 2.0);  // the first instant inside, kept after leaving at t = 4
+  EXPECT_EQ(*sum.capture_time[0], 3.0);
+  EXPECT_FALSE(sum.L_monotone);  // the rise of 2 at t = 4 (the 5e-12 at t = 3 is allowed)
+  EXPECT_EQ(sum.L_monotone_tolerance, 1e-12);
+  EXPECT_EQ(sum.max_L_increase, 12.0 - (10.0 + 5e-12));
+  // CCL deviation |p × q| / |p| (f = 0): 0, 6/29, 8.74/√1037.09, 6/√1030.01, 4/√1065.64, 2/√1025;
+  // the largest at t = 2: |20.3·24.2 − 25·20| / |(20.3, 25)|.
+  EXPECT_NEAR(sum.max_ccl_deviation, 8.74 / std::sqrt(1037.09), kTol);
+  // Closest approach to the obstacle: q = (15, 14) at t = 1, √41 − 1.
+  ASSERT_TRUE(sum.min_obstacle_clearance.has_value());
+  EXPECT_NEAR(*sum.min_obstacle_clearance, std::sqrt(41.0) - 1.0, kTol);
+  EXPECT_FALSE(sum.min_robot_clearance.has_value());  // one of each: no avoiding pair
+}
+
+TEST(RunMonitorTest, NeverArrivedNeverCaptured) {
+  const Scenario s = testing::PaperScenario1();
+  const LyapunovFunction L(s);
+  RunMonitor monitor(L);
+  monitor.Add(0.0, {{25, 0}, {10, 0}}, 3.0);
+  monitor.Add(0.5, {{24, 1}, {11, 0.5}}, 2.0);
+  const RunSummary& sum = monitor.summary();
+  EXPECT_FALSE(sum.arrival_time[0].has_value());
+  EXPECT_FALSE(sum.capture_time[0].has_value());
+  EXPECT_FALSE(sum.converged);
+  EXPECT_TRUE(sum.L_monotone);
+  EXPECT_FALSE(sum.min_obstacle_clearance.has_value());
+}
+
+TEST(RunMonitorTest, RobotClearanceOverTheRun) {
+  const Scenario s = HandScenario();
+  const LyapunovFunction L(s);
+  RunMonitor monitor(L);
+  monitor.Add(0.0, {{0.3, 0.3}, {23, 4}, {0, -2}, {20, -6}}, 5.0);
+  // c at (19, −6): |c − d| − 0.1 = 0.9 is now the closest pair.
+  monitor.Add(1.0, {{0.3, 0.3}, {23, 4}, {19, -6}, {20, -6}}, 4.0);
+  monitor.Add(2.0, {{0.3, 0.3}, {23, 4}, {0, -2}, {20, -6}}, 3.0);
+  ASSERT_TRUE(monitor.summary().min_robot_clearance.has_value());
+  EXPECT_NEAR(*monitor.summary().min_robot_clearance, 0.9, kTol);
+  ASSERT_TRUE(monitor.summary().min_obstacle_clearance.has_value());
+  // The obstacle (10, 0) r 2: c at (19, −6) is √117 − 2.1 away; a at (0.3, 0.3) √94.18 − 2.2.
+  EXPECT_NEAR(*monitor.summary().min_obstacle_clearance, std::sqrt(94.18) - 2.2, kTol);
+}
+
+}  // namespace
+}  // namespace mocam::core
