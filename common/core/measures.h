@@ -41,7 +41,9 @@ struct RunSummary {
   double final_L = 0.0;
   bool L_monotone = true;           ///< L never rose by more than the tolerance between instants
   double L_monotone_tolerance = 0.0;  ///< the tolerance used, absolute
-  double max_L_increase = 0.0;      ///< the largest rise of L between consecutive instants
+  /// The largest change L(t_{n+1}) − L(t_n) between consecutive instants: negative when L
+  /// decreased everywhere (then it is the smallest decrease).
+  double max_L_increase = 0.0;
   double max_ccl_deviation = 0.0;   ///< m, over all shadowers and instants
   std::optional<double> min_obstacle_clearance;  ///< m; absent without obstacles
   std::optional<double> min_robot_clearance;     ///< m; absent without avoiding pairs

@@ -97,7 +97,9 @@ Admission StateFilter::Admit(const RobotStateSample& sample, const SampleOrigin&
   if (same_source) {
     if (sample.sequence_number <= track.last_sequence) return Reject(RejectCause::kOutOfOrder);
   } else {
-    if (track.source && !IsTrackStale(track, origin.received)) {
+    // Only a lost writer can be replaced: a silent but alive one (a robot waiting in
+    // lock-step) keeps its robot, so no impostor or duplicate process takes over by waiting.
+    if (track.source && !track.lost) {
       return Reject(RejectCause::kForeignIncarnation);
     }
     track.source = Source{origin.writer, sample.incarnation};

@@ -18,8 +18,8 @@
 ///  7. source and order: a robot is bound to one source (writer GUID + incarnation). From the
 ///     bound source, sequence_number must increase        → kOutOfOrder
 ///     A different source (a restarted agent: new writer, new incarnation) replaces the bound
-///     one only when the bound source is lost (liveliness lost / unmatched, OnWriterLost) or
-///     stale; while the bound source is alive and fresh   → kForeignIncarnation
+///     one only when the bound source is lost (liveliness lost / unmatched, OnWriterLost);
+///     while the bound source is alive, even silent          → kForeignIncarnation
 ///
 /// Staleness: a robot is stale when no sample was admitted yet, its source was lost, or the
 /// last admitted sample arrived more than `stale_after` ago (arrival time, monotonic clock).

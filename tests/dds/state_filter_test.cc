@@ -181,11 +181,16 @@ TEST_F(StateFilterTest, RestartedAgentTakesOverOnceTheOldWriterIsLost) {
             RejectCause::kForeignIncarnation);
 }
 
-TEST_F(StateFilterTest, RestartedAgentTakesOverOnceTheOldSourceIsStale) {
+TEST_F(StateFilterTest, SilentButAliveSourceIsNotReplaced) {
+  // A robot waiting in lock-step is silent but alive: an impostor (or a duplicate agent) must
+  // not take its place however long the silence lasts; only a lost writer can be replaced.
   EXPECT_TRUE(RunAdmit(State("p1", 100, 1), milliseconds(0), WriterGuid(1)).accepted());
-  EXPECT_EQ(RunAdmit(State("p1", 1, 2), kStale, WriterGuid(2)).rejected,
-            RejectCause::kForeignIncarnation);  // exactly stale_after: still fresh
-  EXPECT_TRUE(RunAdmit(State("p1", 2, 2), kStale + milliseconds(1), WriterGuid(2)).accepted());
+  EXPECT_TRUE(filter_.IsStale("p1", t0_ + kStale + milliseconds(1)));
+  EXPECT_EQ(RunAdmit(State("p1", 1, 2), kStale + milliseconds(1), WriterGuid(2)).rejected,
+            RejectCause::kForeignIncarnation);
+  EXPECT_EQ(RunAdmit(State("p1", 2, 2), 10 * kStale, WriterGuid(2)).rejected,
+            RejectCause::kForeignIncarnation);
+  EXPECT_TRUE(RunAdmit(State("p1", 101, 1), 10 * kStale, WriterGuid(1)).accepted());
 }
 
 TEST_F(StateFilterTest, LosingAnUnrelatedWriterChangesNothing) {
