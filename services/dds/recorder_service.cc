@@ -19,6 +19,13 @@ namespace {
 using Clock = std::chrono::steady_clock;
 using std::chrono::milliseconds;
 
+/// Allowed rise of L between recorded instants, relative to max(1, L). Lock-step: rounding, as
+/// `mocam simulate`. Real time: each robot acts on peers' states up to one control period old,
+/// and a recorded row joins the robots' latest samples, which may be one period apart (0.2 s of
+/// scenario time at 50 Hz and time scale 10), so L is non-increasing only up to that skew.
+constexpr double kLockstepLTolerance = 1e-12;
+constexpr double kRealtimeLTolerance = 1e-3;
+
 class Recorder {
  public:
   Recorder(const RecorderOptions& options, std::shared_ptr<dds::Participant> participant,
@@ -30,7 +37,7 @@ class Recorder {
         inbox_(inbox),
         observer_(run_),
         system_(observer_.L()),
-        monitor_(observer_.L()),
+        monitor_(observer_.L(), observer_.lockstep() ? kLockstepLTolerance : kRealtimeLTolerance),
         trace_(io::RunFile(options.out_dir, io::kTraceFileName), scenario_) {
     std::ofstream(io::RunFile(options.out_dir, io::kScenarioFileName))
         << core::ScenarioToYaml(scenario_);
@@ -89,10 +96,18 @@ class Recorder {
           const auto step = observer_.NextStep();
           if (!step) break;
           RecordStep(step->n, step->t_s, step->x, stride);
+          end_seen = Clock::now();  // progress: keep waiting for the rest
         }
-        // The coordinator ends on the same step; allow its last samples a moment to arrive.
-        if (end && !finished_ && Clock::now() - end_seen > std::chrono::seconds(5)) {
-          stop_reason_ = *end;
+        // The coordinator ends on the same step as this recorder; after its DONE keep recording
+        // while steps still arrive, and give up only when none has for a while.
+        if (end && !finished_ && Clock::now() - end_seen > std::chrono::seconds(10)) {
+          std::string missing;
+          for (int i : observer_.steps().MissingRobots()) {
+            missing += " " + RobotIds(scenario_)[static_cast<std::size_t>(i)];
+          }
+          Log("error: the run ended but step " + std::to_string(observer_.steps().pending_step()) +
+              " never completed (missing:" + missing + ")");
+          stop_reason_ = *end + " (recording incomplete)";
           break;
         }
       } else {
@@ -161,6 +176,10 @@ class Recorder {
     io::WriteJsonFile(io::RunFile(options_.out_dir, io::kSummaryFileName),
                       io::SummaryJson(monitor_.summary(), scenario_, meta));
     if (!options_.plot) return;
+    if (trace_.rows_written() == 0) {
+      Log("figures: not drawn, the trace has no rows");
+      return;
+    }
     const io::FigureResult figures = io::DrawFigures(
         options_.out_dir, scenario_,
         io::ReadTraceCsv(io::RunFile(options_.out_dir, io::kTraceFileName)));

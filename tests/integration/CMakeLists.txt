@@ -1,0 +1,44 @@
+# Multi-process tests: every robot its own process over DDS, confined to loopback (the default
+# `local` profile), each test on its own DDS domain, run one at a time (RUN_SERIAL) so that the
+# /dev/shm check before and after sees only the test's own files.
+if(NOT TARGET mocam_services)
+  return()
+endif()
+
+add_executable(mocam_trace_compare trace_compare.cc)
+target_link_libraries(mocam_trace_compare PRIVATE mocam_io mocam_warnings)
+add_executable(mocam_rogue rogue.cc)
+target_link_libraries(mocam_rogue PRIVATE mocam_services mocam_warnings)
+set_target_properties(mocam_trace_compare mocam_rogue PROPERTIES
+  RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+
+set(MOCAM_IT_DOMAIN 180)
+# mocam_integration_test(NAME SCRIPT ARGS... [ENV VAR=VALUE...])
+function(mocam_integration_test name)
+  cmake_parse_arguments(ARG "" "" "ARGS;ENV" ${ARGN})
+  math(EXPR domain "${MOCAM_IT_DOMAIN} + 1")
+  set(MOCAM_IT_DOMAIN ${domain} PARENT_SCOPE)
+  add_test(NAME integration.${name}
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/team_run.sh ${ARG_ARGS}
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(integration.${name} PROPERTIES
+    LABELS integration RUN_SERIAL TRUE TIMEOUT 600
+    ENVIRONMENT "MOCAM=$<TARGET_FILE:mocam>;MOCAM_TRACE_COMPARE=$<TARGET_FILE:mocam_trace_compare>;MOCAM_ROGUE=$<TARGET_FILE:mocam_rogue>;MOCAM_DOMAIN_ID=${domain};${ARG_ENV}")
+endfunction()
+
+set(S ${PROJECT_SOURCE_DIR}/deploy/scenarios)
+mocam_integration_test(lockstep_paper1 ARGS ${S}/paper-scenario-1.yaml lockstep
+  ENV EXPECT_EQUAL_TO_SIMULATE=1)
+mocam_integration_test(lockstep_paper2 ARGS ${S}/paper-scenario-2.yaml lockstep
+  ENV EXPECT_EQUAL_TO_SIMULATE=1)
+mocam_integration_test(lockstep_two_prey_three_hunters
+  ARGS ${S}/two-prey-three-hunters.yaml lockstep ENV EXPECT_EQUAL_TO_SIMULATE=1)
+mocam_integration_test(realtime_paper2
+  ARGS ${S}/paper-scenario-2.yaml realtime --time-scale 10 --rate 50 ENV RT_L_TOLERANCE=1e-3)
+mocam_integration_test(realtime_eight_robots
+  ARGS ${S}/eight-robots-obstacles.yaml realtime --time-scale 10 --rate 50
+  ENV RT_L_TOLERANCE=1e-3)
+mocam_integration_test(late_joining_agent ARGS ${S}/paper-scenario-1.yaml lockstep
+  ENV LATE_AGENT=hunter LATE_DELAY=3 EXPECT_EQUAL_TO_SIMULATE=1)
+mocam_integration_test(rogue_flood ARGS ${S}/paper-scenario-2.yaml lockstep
+  ENV ROGUE_TARGET=prey ROGUE_AS=hunter EXPECT_EQUAL_TO_SIMULATE=1)

@@ -1,0 +1,71 @@
+# Helpers of the multi-process tests (sourced). Every process a test starts is recorded by PID
+# and ended by PID on exit; /dev/shm is compared before and after; each test uses its own DDS
+# domain (MOCAM_DOMAIN_ID, set by ctest) and the default confined `local` profile.
+set -euo pipefail
+
+: "${MOCAM:?path of the mocam binary}"
+: "${MOCAM_DOMAIN_ID:?a DDS domain of this test}"
+export MOCAM_DOMAIN_ID
+unset MOCAM_DDS_PROFILE ROS_DISCOVERY_SERVER MOCAM_DISCOVERY_SERVER
+WORK=$(mktemp -d "${TMPDIR:-/tmp}/mocam-it.XXXXXX")
+PIDS=()
+SHM_BEFORE=$(ls /dev/shm | sort)
+
+fail() { echo "FAIL: $*" >&2; exit 1; }
+
+# start NAME CMD...: runs CMD in the background, output in $WORK/NAME.log.
+start() {
+  local name=$1; shift
+  "$@" >"$WORK/$name.log" 2>&1 &
+  PIDS+=($!)
+  eval "PID_${name//[^A-Za-z0-9_]/_}=$!"
+}
+
+pid_of() { local v="PID_${1//[^A-Za-z0-9_]/_}"; echo "${!v}"; }
+
+# wait_for NAME SECONDS: waits for process NAME to exit; its status in $STATUS.
+wait_for() {
+  local pid; pid=$(pid_of "$1")
+  local deadline=$((SECONDS + $2))
+  while kill -0 "$pid" 2>/dev/null; do
+    ((SECONDS < deadline)) || fail "$1 still running after $2 s"
+    sleep 0.2
+  done
+  set +e; wait "$pid"; STATUS=$?; set -e
+}
+
+# wait_log NAME PATTERN SECONDS: waits until NAME's log matches PATTERN.
+wait_log() {
+  local deadline=$((SECONDS + $3))
+  until grep -qE "$2" "$WORK/$1.log" 2>/dev/null; do
+    ((SECONDS < deadline)) || fail "no '$2' in $1's log after $3 s"
+    sleep 0.1
+  done
+}
+
+cleanup() {
+  local status=$?
+  for pid in "${PIDS[@]}"; do
+    kill -TERM "$pid" 2>/dev/null || true
+  done
+  for pid in "${PIDS[@]}"; do
+    for _ in $(seq 50); do kill -0 "$pid" 2>/dev/null || break; sleep 0.1; done
+    kill -KILL "$pid" 2>/dev/null || true
+    wait "$pid" 2>/dev/null || true
+  done
+  local leftover; leftover=$(comm -13 <(echo "$SHM_BEFORE") <(ls /dev/shm | sort) || true)
+  if [[ -n $leftover ]]; then
+    echo "FAIL: files left in /dev/shm: $(echo $leftover)" >&2
+    status=1
+  fi
+  if ((status != 0)); then
+    for f in "$WORK"/*.log; do [[ -f $f ]] && { echo "--- $f"; tail -n 30 "$f"; }; done
+  fi
+  [[ ${KEEP_WORK:-0} == 1 ]] && echo "kept $WORK" >&2 || rm -rf "$WORK"
+  exit $status
+}
+trap cleanup EXIT
+trap 'exit 130' INT TERM
+
+# robot_ids FILE: the robot ids of a scenario, one per line.
+robot_ids() { "$MOCAM" validate --robots "$1"; }

@@ -1,0 +1,148 @@
+// mocam_rogue: a hostile process for the multi-process tests. It joins a run's domain, learns
+// the run from the published scenario, and floods the state topic of one robot with bad
+// samples, cycling through: a non-finite number, the wrong run, the wrong role, a valid-looking
+// state published by another robot's process, and a second source claiming the robot while its
+// own agent is alive. Every one must be rejected and counted by the receivers and never reach a
+// controller. Stops at the run's end or after --seconds.
+//
+//   mocam_rogue --target ROBOT --impersonate OTHER [--seconds S] [--rate HZ] [--domain N]
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <limits>
+#include <string>
+#include <thread>
+
+#include "common/dds/topics.h"
+#include "services/dds/service_support.h"
+
+namespace mocam {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+int RogueMain(int argc, char** argv) {
+  std::string target;
+  std::string other;
+  double seconds = 60.0;
+  double rate_hz = 500.0;
+  services::DdsCliOptions dds_options;
+  for (int i = 1; i + 1 < argc; i += 2) {
+    const std::string key = argv[i];
+    const std::string value = argv[i + 1];
+    if (key == "--target") target = value;
+    else if (key == "--impersonate") other = value;
+    else if (key == "--seconds") seconds = std::atof(value.c_str());
+    else if (key == "--rate") rate_hz = std::atof(value.c_str());
+    else if (key == "--domain") dds_options.domain = std::atoi(value.c_str());
+  }
+  if (target.empty() || other.empty() || target == other) {
+    std::fprintf(stderr, "usage: mocam_rogue --target ROBOT --impersonate OTHER [--seconds S]\n");
+    return 2;
+  }
+  services::InstallStopSignals();
+  // One participant poses as the other robot's agent, one as the target's own.
+  auto as_other = services::MakeParticipant(dds_options, dds::AgentParticipantName(other));
+  auto as_twin = services::MakeParticipant(dds_options, dds::AgentParticipantName(target));
+  services::Inbox inbox;
+  services::ControlReaders control(as_other, &inbox, true, true, false);
+  std::vector<services::InboxEvent> pending;
+  const auto run = services::WaitForScenario(&inbox, Clock::now() + std::chrono::seconds(60),
+                                             &pending);
+  if (!run) {
+    std::fprintf(stderr, "rogue: no scenario\n");
+    return 1;
+  }
+  const int robot = services::RobotIndex(run->scenario, target);
+  if (robot < 0) {
+    std::fprintf(stderr, "rogue: %s is not in the scenario\n", target.c_str());
+    return 2;
+  }
+  const dds::TopicQos qos = services::StateQosForRun(run->run);
+  const std::string topic = dds::RobotStateTopic(target);
+
+  // Attack a running team: wait for START and for the target's own agent to have published
+  // (so every receiver has bound the robot to its genuine source), then flood. Without DDS
+  // Security an impostor that speaks before the genuine agent ever has could take its place;
+  // that is outside what this test claims.
+  services::StateReaders genuine(as_other, run->scenario, {robot}, qos, &inbox);
+  bool started = false;
+  bool seen = false;
+  for (auto& e : pending) {
+    if (const auto c = services::ControlOf(e, run->run.run_id)) {
+      started = started || c->command() == msg::COMMAND_START;
+    }
+  }
+  const Clock::time_point give_up = Clock::now() + std::chrono::seconds(120);
+  while (!(started && seen) && !services::StopRequested() && Clock::now() < give_up) {
+    std::vector<services::InboxEvent> events;
+    inbox.WaitAndDrain(Clock::now() + std::chrono::milliseconds(50), &events);
+    for (const auto& e : events) {
+      if (const auto c = services::ControlOf(e, run->run.run_id)) {
+        started = started || c->command() == msg::COMMAND_START;
+      }
+      if (const auto* a = std::get_if<services::StateArrival>(&e)) {
+        seen = seen || a->meta.sender == dds::AgentParticipantName(target);
+      }
+    }
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  dds::Writer<msg::RobotState> from_other(as_other, topic, qos.writer);
+  dds::Writer<msg::RobotState> from_twin(as_twin, topic, qos.writer);
+
+  dds::RobotStateSample base;
+  base.robot_id = target;
+  base.role = robot < run->scenario.num_shadowees() ? dds::RobotRole::kShadowee
+                                                    : dds::RobotRole::kShadower;
+  base.run_id = run->run.run_id;
+  base.incarnation = dds::RandomIncarnation();
+  base.stage = 0;
+  base.position = {1.0, 2.0};
+  base.r = 1.0;
+  const char* kinds[] = {"non_finite", "wrong_run",          "wrong_role",
+                         "wrong_sender", "foreign_incarnation", "unknown_robot"};
+  constexpr int kKinds = 6;
+  std::uint64_t sent[kKinds] = {0, 0, 0, 0, 0, 0};
+  const auto period = std::chrono::duration<double>(1.0 / rate_hz);
+  const Clock::time_point end = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                                   std::chrono::duration<double>(seconds));
+  std::uint64_t sequence = 1000000;  // far ahead of any real agent
+  bool over = false;
+  for (std::uint64_t n = 0; !over && !services::StopRequested() && Clock::now() < end; ++n) {
+    dds::RobotStateSample s = base;
+    s.sequence_number = ++sequence;
+    s.step = n;
+    const int kind = static_cast<int>(n % kKinds);
+    switch (kind) {
+      case 0: s.position.x() = std::numeric_limits<double>::quiet_NaN(); break;
+      case 1: s.run_id = base.run_id ^ 0x5a5a; break;
+      case 2:
+        s.role = s.role == dds::RobotRole::kShadowee ? dds::RobotRole::kShadower
+                                                     : dds::RobotRole::kShadowee;
+        break;
+      case 5: s.robot_id = "ghost"; break;  // lock-step's one-instance limit may refuse it at DDS
+      default: break;
+    }
+    const bool ok = (kind == 4 ? from_twin : from_other).Write(dds::ToMessage(s));
+    if (ok) ++sent[kind];
+    std::vector<services::InboxEvent> events;
+    inbox.WaitAndDrain(Clock::now() + std::chrono::duration_cast<Clock::duration>(period),
+                       &events);
+    for (const auto& e : events) {
+      if (const auto c = services::ControlOf(e, run->run.run_id)) {
+        over = c->command() == msg::COMMAND_DONE || c->command() == msg::COMMAND_STOP;
+      }
+    }
+  }
+  std::printf("rogue sent:");
+  for (int k = 0; k < kKinds; ++k) std::printf(" %s=%llu", kinds[k], static_cast<unsigned long long>(sent[k]));
+  std::printf("\n");
+  return 0;
+}
+
+}  // namespace
+}  // namespace mocam
+
+int main(int argc, char** argv) { return mocam::RogueMain(argc, argv); }
