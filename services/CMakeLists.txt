@@ -6,7 +6,7 @@ add_subdirectory(launcher)
 file(GLOB MOCAM_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cc)
 add_executable(mocam ${MOCAM_CLI_SOURCES})
 target_include_directories(mocam PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(mocam PRIVATE mocam_core mocam_io CLI11::CLI11 nlohmann_json::nlohmann_json mocam_warnings)
+target_link_libraries(mocam PRIVATE mocam_core mocam_io mocam_launcher CLI11::CLI11 nlohmann_json::nlohmann_json mocam_warnings)
 
 # The DDS services (coordinator, agent, recorder): a library of thin shells around
 # common/runtime and common/core, and their sub-commands compiled into the binary itself.

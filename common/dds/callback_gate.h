@@ -3,6 +3,7 @@
 /// @file
 /// Internal: lets an endpoint's destructor wait for its listener callbacks to finish.
 
+#include <atomic>
 #include <condition_variable>
 #include <cstddef>
 #include <mutex>
@@ -33,7 +34,11 @@ class CallbackGate {
     f();
   }
 
+  /// True once Close() has begun: a callback looping over many samples should stop early.
+  bool closing() const { return closing_.load(); }
+
   void Close() {
+    closing_.store(true);
     std::unique_lock<std::mutex> lock(mutex_);
     closed_ = true;
     idle_.wait(lock, [&] { return active_ == 0; });
@@ -44,6 +49,7 @@ class CallbackGate {
   std::condition_variable idle_;
   std::size_t active_ = 0;
   bool closed_ = false;
+  std::atomic<bool> closing_{false};
 };
 
 }  // namespace mocam::dds::internal

@@ -173,7 +173,11 @@ class Reader {
         if (owner_->callbacks_.on_sample) {
           Msg data;
           SampleMeta meta;
-          while (owner_->TakeOne(reader, &data, &meta)) owner_->callbacks_.on_sample(data, meta);
+          // Stop early when the reader is being destroyed: a backlog of samples from departed
+          // writers (each waiting SenderOf's grace) would otherwise hold its destructor.
+          while (!owner_->gate_.closing() && owner_->TakeOne(reader, &data, &meta)) {
+            owner_->callbacks_.on_sample(data, meta);
+          }
           return;
         }
         {

@@ -58,6 +58,7 @@ RobotSample LockstepAgent::Resume(const RobotSample& committed) {
   for (auto& [robot, samples] : inbox_) samples.erase(samples.begin(), samples.lower_bound(key));
   last_ = MakeSample(committed.input);
   last_.velocity = committed.velocity;
+  recent_.assign(1, last_);
   return last_;
 }
 
@@ -67,6 +68,17 @@ bool LockstepAgent::Receive(const RobotSample& sample) {
   if (!is_peer || sample.key() < 4 * step_ + static_cast<std::uint64_t>(stage_)) return false;
   inbox_[sample.robot][sample.key()] = sample;
   return true;
+}
+
+std::string LockstepAgent::HeldKeys(int robot) const {
+  std::string out;
+  const auto per_robot = inbox_.find(robot);
+  if (per_robot == inbox_.end()) return "none";
+  for (const auto& [key, sample] : per_robot->second) {
+    if (!out.empty()) out += " ";
+    out += std::to_string(key / 4) + "." + std::to_string(key % 4);
+  }
+  return out.empty() ? "none" : out;
 }
 
 const RobotSample* LockstepAgent::Find(int robot, std::uint64_t key) const {
@@ -174,6 +186,8 @@ std::optional<RobotSample> LockstepAgent::TryAdvance() {
   for (auto& [robot, samples] : inbox_) samples.erase(samples.begin(), samples.lower_bound(now));
   last_ = MakeSample(input);
   last_.velocity = velocity;
+  recent_.push_back(last_);
+  if (recent_.size() > 4) recent_.pop_front();
   return last_;
 }
 

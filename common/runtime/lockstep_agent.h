@@ -16,8 +16,10 @@
 /// Every sample depends only on samples of the same or the previous stage, so the exchange
 /// cannot deadlock; a shadower trails its shadowee by one message per stage.
 
+#include <deque>
 #include <map>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "common/core/controller.h"
@@ -49,6 +51,9 @@ class LockstepAgent {
   /// each Receive until it returns nullopt.
   std::optional<RobotSample> TryAdvance();
 
+  /// The (step, stage) keys held for `robot`, for diagnostics: "141.2 141.3".
+  std::string HeldKeys(int robot) const;
+
   /// The step that ends at t_max has been committed.
   bool finished() const { return finished_; }
   /// What the agent waits for, for status reports: the first missing peer, or −1.
@@ -57,6 +62,10 @@ class LockstepAgent {
   int stage() const { return stage_; }
   /// The last sample this agent produced.
   const RobotSample& last() const { return last_; }
+  /// The samples of the last RK4 step this agent produced (up to 4, oldest first). A stalled
+  /// agent publishes them again: a peer that lost one of them (the transport lost it) gets it
+  /// back, and receivers store samples by (step, stage), so a repeat changes nothing.
+  const std::deque<RobotSample>& recent() const { return recent_; }
   bool outside_domain() const { return outside_domain_; }
 
  private:
@@ -84,6 +93,7 @@ class LockstepAgent {
   Vec2 k_[4];             ///< own stage rates
   std::optional<Vec2> pending_input_;  ///< shadower: own u at the current stage, awaiting u_σ
   RobotSample last_;
+  std::deque<RobotSample> recent_;
   bool finished_ = false;
   bool outside_domain_ = false;
   int waiting_for_ = -1;

@@ -15,6 +15,9 @@ namespace {
 using Clock = std::chrono::steady_clock;
 using std::chrono::milliseconds;
 
+/// A lock-step agent that has not advanced for this long publishes its last step again.
+constexpr milliseconds kRepublishAfter{150};
+
 std::size_t U(int i) { return static_cast<std::size_t>(i); }
 
 /// Everything an agent holds once it knows its scenario.
@@ -50,6 +53,10 @@ class Agent {
       }
       const int robot = RobotIndex(scenario_, wire.robot_id);
       const runtime::RobotSample sample = FromWire(wire, robot);
+      auto& recent = recent_keys_[robot];
+      recent.push_back(std::to_string(sample.step) + "." + std::to_string(sample.stage) + "#" +
+                       std::to_string(wire.sequence_number));
+      if (recent.size() > 8) recent.erase(recent.begin());
       if (lockstep_ && lockstep_agent_) lockstep_agent_->Receive(sample);
       if (lockstep_ && !lockstep_agent_) early_.push_back(sample);
       latest_[robot] = {sample, a->meta.received};
@@ -108,20 +115,23 @@ class Agent {
 
   int RunLockstep() {
     lockstep_agent_ = std::make_unique<runtime::LockstepAgent>(L_, robot_);
-    Publish(lockstep_agent_->Start());
+    bool unsent = !Publish(lockstep_agent_->Start());
     for (const runtime::RobotSample& s : early_) lockstep_agent_->Receive(s);
     early_.clear();
     status_->Publish(msg::PROCESS_RUNNING);
     Clock::time_point progressed = Clock::now();
+    Clock::time_point republished = progressed;
+    std::uint64_t republications = 0;
     bool holding = false;
     std::vector<InboxEvent> events;
     while (!StopRequested()) {
       if (!HandleAll(&events)) return exit_status_;
       bool advanced = false;
       while (auto next = lockstep_agent_->TryAdvance()) {
-        Publish(*next);
+        unsent = !Publish(*next) || unsent;
         advanced = true;
       }
+      if (unsent) unsent = !RepublishRecent();
       const Clock::time_point now = Clock::now();
       if (advanced) {
         progressed = now;
@@ -134,19 +144,38 @@ class Agent {
         status_->Publish(msg::PROCESS_FAILED, "state outside the domain D of L");
         Log("failed: state outside the domain D of L");
         return 1;
-      } else if (!lockstep_agent_->finished() && !holding &&
-                 now - progressed > run_.run.stale_timeout) {
+      } else if (!lockstep_agent_->finished() &&
+                 now - std::max(progressed, republished) > kRepublishAfter) {
+        // Stalled: a sample of ours may have been lost on the way to a peer that now waits for
+        // it (seen under load on 2 cores; the stall would be permanent). Send the last step's
+        // samples again; receivers store by (step, stage), so repeats are harmless.
+        unsent = !RepublishRecent();
+        republished = now;
+        ++republications;
+        if (republications == 1 || republications % 100 == 0) {
+          Log("stalled at step " + std::to_string(lockstep_agent_->step()) + " stage " +
+              std::to_string(lockstep_agent_->stage()) + ": republished the last step (" +
+              std::to_string(republications) + " time(s) in this run)");
+        }
+      }
+      if (!advanced && !lockstep_agent_->finished() && !holding &&
+          now - progressed > run_.run.stale_timeout) {
         holding = true;
         const int peer = lockstep_agent_->waiting_for();
         std::ostringstream why;
         why << "waiting for " << (peer >= 0 ? RobotIds(scenario_)[U(peer)] : "?") << " at step "
             << lockstep_agent_->step() << " stage " << lockstep_agent_->stage() << " for more than "
-            << run_.run.stale_timeout.count() << " ms";
+            << run_.run.stale_timeout.count() << " ms (holding its samples "
+            << (peer >= 0 ? lockstep_agent_->HeldKeys(peer) : "") << "; last received:";
+        if (peer >= 0) {
+          for (const std::string& k : recent_keys_[peer]) why << " " << k;
+        }
+        why << ")";
         Log("holding: " + why.str());
         status_->Publish(msg::PROCESS_HOLDING, why.str(), lockstep_agent_->step(),
                          filter_.rejected());
       }
-      inbox_->WaitAndDrain(now + milliseconds(100), &events);
+      inbox_->WaitAndDrain(now + milliseconds(50), &events);
     }
     return 1;
   }
@@ -226,13 +255,25 @@ class Agent {
     Clock::time_point received;
   };
 
-  void Publish(const runtime::RobotSample& sample, dds::Health health = dds::Health::kOk,
+  /// Publishes one state. A write can fail under load (Fast DDS returns TIMEOUT when the
+  /// transport does not take the sample within max_blocking_time); it is never retried here, so
+  /// that the loop stays responsive (DONE, STOP, signals): a lock-step agent sends its last step
+  /// again (RepublishRecent), a real-time agent publishes a newer state next period.
+  bool Publish(const runtime::RobotSample& sample, dds::Health health = dds::Health::kOk,
                const std::string& reason = "") {
-    // Lock-step keeps every sample: a full history (the slowest reader behind) makes the write
-    // wait up to max_blocking_time; retry until it goes through or the process is stopped.
-    while (!writer_.Publish(sample, health, reason) && !StopRequested()) {
-      Log("state write timed out (a reader is behind); retrying");
+    if (writer_.Publish(sample, health, reason)) return true;
+    ++failed_writes_;
+    if (failed_writes_ == 1 || failed_writes_ % 100 == 0) {
+      Log("state write failed " + std::to_string(failed_writes_) + " time(s) (transport busy)");
     }
+    return false;
+  }
+
+  /// Lock-step: publishes the last step's samples again; false if a write failed.
+  bool RepublishRecent() {
+    bool ok = true;
+    for (const runtime::RobotSample& s : lockstep_agent_->recent()) ok = Publish(s) && ok;
+    return ok;
   }
 
   void NoteRejection(dds::RejectCause cause, const std::string& topic_robot) {
@@ -271,8 +312,10 @@ class Agent {
   std::unique_ptr<runtime::LockstepAgent> lockstep_agent_;
   std::vector<runtime::RobotSample> early_;
   std::map<int, Latest> latest_;
+  std::map<int, std::vector<std::string>> recent_keys_;
   bool started_ = false;
   int exit_status_ = 1;
+  std::uint64_t failed_writes_ = 0;
 };
 
 }  // namespace

@@ -123,7 +123,9 @@ class Coordinator {
         observer_.OnState(*a);
       } else if (auto* lost = std::get_if<WriterLost>(&e)) {
         observer_.OnWriterLost(*lost);
-        Log("robot " + lost->topic_robot_id + " lost (its state writer's liveliness expired)");
+        if (end_reason_.empty()) {  // after the end, agents leaving is the expected
+          Log("robot " + lost->topic_robot_id + " lost (its state writer is gone)");
+        }
       }
     }
   }

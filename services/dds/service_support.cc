@@ -119,7 +119,10 @@ bool StateWriter::Publish(const runtime::RobotSample& sample, dds::Health health
   w.stamp_unix_ns = NowUnixNs();
   w.health = health;
   w.reason = reason.substr(0, 128);
-  return writer_.Write(dds::ToMessage(w));
+  msg::RobotState message = dds::ToMessage(w);
+  const auto code =
+      writer_.get()->write(&message, eprosima::fastrtps::rtps::c_InstanceHandle_Unknown);
+  return code == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK;
 }
 
 StatusWriter::StatusWriter(std::shared_ptr<dds::Participant> participant, dds::ProcessRole role,
@@ -174,6 +177,10 @@ StateReaders::StateReaders(std::shared_ptr<dds::Participant> participant,
       inbox->Push(StateArrival{data, meta, id});
     };
     // A killed process shows as lost liveliness, a clean exit as unmatched: both lose the writer.
+    callbacks.on_sample_lost = [id](const eprosima::fastdds::dds::SampleLostStatus& s) {
+      Log("DDS lost " + std::to_string(s.total_count_change) + " sample(s) on the state topic of " +
+          id);
+    };
     callbacks.on_writer_lost = [inbox, id](const dds::Guid& writer) {
       inbox->Push(WriterLost{writer, id});
     };
@@ -228,20 +235,24 @@ dds::TopicQos StateQosForRun(const dds::RunSettings& run) {
   options.deadline = run.stale_timeout;
   dds::TopicQos qos = dds::RobotStateQos(options);
   if (run.mode == dds::RunMode::kLockstep) {
-    // Every stage sample must reach every reader, the recorder included, which does not pace
-    // the agents: keep all, bounded, so that a writer waits for its slowest reliable reader
-    // instead of overwriting a sample that reader has not acknowledged.
-    constexpr std::int32_t kMaxSamples = 512;
+    // Every stage sample must reach every reader, the recorder and the coordinator included,
+    // which do not pace the agents. Keep last, deep (256 steps of 4 stages), transient local:
+    // a reader matched a moment late still gets the first samples. Not keep-all: a transient-
+    // local keep-all writer keeps even acknowledged samples for late joiners, so its history
+    // only grows, every heartbeat walks it, and once a bound is reached writes time out and
+    // samples are dropped for lagging readers (seen: stalled and hung 3- and 5-agent runs).
+    // A sample is lost here only to a reader 256 steps behind its writer.
+    constexpr std::int32_t kDepth = 1024;
     for (auto* history : {&qos.writer.history(), &qos.reader.history()}) {
-      history->kind = eprosima::fastdds::dds::KEEP_ALL_HISTORY_QOS;
+      history->kind = eprosima::fastdds::dds::KEEP_LAST_HISTORY_QOS;
+      history->depth = kDepth;
     }
     for (auto* limits : {&qos.writer.resource_limits(), &qos.reader.resource_limits()}) {
-      limits->max_samples = kMaxSamples;
+      limits->max_samples = kDepth;
       limits->max_instances = 1;
-      limits->max_samples_per_instance = kMaxSamples;
+      limits->max_samples_per_instance = kDepth;
       limits->allocated_samples = 64;
     }
-    qos.writer.reliability().max_blocking_time = dds::ToDuration(std::chrono::seconds(1));
   }
   return qos;
 }

@@ -1,0 +1,200 @@
+// `mocam run FILE --out DIR`: a distributed run on this host. The coordinator, the recorder and
+// one agent per robot run as separate processes of this same binary, supervised by
+// services/launcher (docs/LAUNCHER.md).
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+#include <system_error>
+#include <vector>
+
+#include "common/core/scenario_loader.h"
+#include "services/cli/command_registry.h"
+#include "services/launcher/launch.h"
+#include "services/launcher/launch_console.h"
+#include "services/launcher/run_plan.h"
+#include "services/launcher/shm_cleanup.h"
+
+namespace mocam::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+/// Default of --grace, s.
+constexpr double kDefaultGrace_s = 5.0;
+
+struct RunArgs {
+  std::string file;
+  std::string out_dir;
+  std::string mode = "lockstep";
+  std::string profile;
+  double rate_hz = 0.0;
+  double time_scale = 0.0;
+  int stale_timeout_ms = 0;
+  int domain = 0;
+  double timeout_s = 0.0;
+  double grace_s = kDefaultGrace_s;
+  CLI::Option* domain_opt = nullptr;
+  CLI::Option* rate_opt = nullptr;
+  CLI::Option* time_scale_opt = nullptr;
+  CLI::Option* stale_opt = nullptr;
+  CLI::Option* timeout_opt = nullptr;
+};
+
+int Fail(int status, const std::string& message) {
+  std::cerr << "mocam run: error: " << message << "\n";
+  return status;
+}
+
+bool HasCommand(const std::string& name) {
+  const std::vector<CommandSpec>& commands = Commands();
+  return std::any_of(commands.begin(), commands.end(),
+                     [&](const CommandSpec& c) { return c.name == name; });
+}
+
+/// The running binary: its children run the roles with the same code, even if the file on
+/// disk is rebuilt meanwhile ("/proc/self/exe" in the child is the image the launcher runs).
+std::string SelfName() {
+  std::error_code ec;
+  const fs::path self = fs::read_symlink("/proc/self/exe", ec);
+  return ec ? std::string("mocam") : self.string();
+}
+
+std::chrono::milliseconds Milliseconds(double seconds) {
+  return std::chrono::milliseconds(static_cast<std::int64_t>(std::llround(seconds * 1000.0)));
+}
+
+int RunRun(const RunArgs& a) {
+  // A bad file is exit status 2 (ScenarioError, through main) before anything starts.
+  const core::Scenario scenario = core::LoadScenarioFile(a.file);
+
+  for (const char* role : {"coordinator", "agent", "recorder"}) {
+    if (!HasCommand(role)) {
+      return Fail(kExitBadInput, std::string("this mocam has no '") + role +
+                                     "' command (built with MOCAM_WITH_DDS=OFF?); `mocam run` "
+                                     "needs the DDS services");
+    }
+  }
+
+  launcher::DomainChoice domain;
+  try {
+    std::optional<int> option;
+    if (a.domain_opt->count() > 0) option = a.domain;
+    domain = launcher::ChooseDomain(
+        option,
+        [](const char* name) -> std::optional<std::string> {
+          const char* value = std::getenv(name);
+          return value == nullptr ? std::nullopt : std::optional<std::string>(value);
+        },
+        ::getpid(), [](int d) { return launcher::ShmDomainInUse(d); });
+  } catch (const launcher::LaunchConfigError& e) {
+    return Fail(kExitBadInput, e.what());
+  }
+
+  std::error_code ec;
+  const fs::path out_dir = fs::absolute(a.out_dir, ec);
+  if (ec || (fs::create_directories(out_dir, ec), ec)) {
+    return Fail(kExitBadInput, a.out_dir + ": cannot create the output directory: " + ec.message());
+  }
+
+  std::vector<std::string> robot_ids;
+  for (const core::Shadowee& s : scenario.shadowees) robot_ids.push_back(s.id);
+  for (const core::Shadower& s : scenario.shadowers) robot_ids.push_back(s.id);
+
+  launcher::RunPlanOptions plan;
+  plan.executable = "/proc/self/exe";
+  plan.argv0 = SelfName();
+  plan.scenario_file = fs::absolute(a.file).string();
+  plan.out_dir = out_dir.string();
+  plan.domain_id = domain.domain_id;
+  plan.mode = a.mode;
+  plan.profile = a.profile;
+  if (a.rate_opt->count() > 0) plan.rate_hz = a.rate_hz;
+  if (a.time_scale_opt->count() > 0) plan.time_scale = a.time_scale;
+  if (a.stale_opt->count() > 0) plan.stale_timeout_ms = a.stale_timeout_ms;
+
+  const double timeout_s =
+      a.timeout_opt->count() > 0
+          ? a.timeout_s
+          : launcher::DefaultTimeoutSeconds(a.mode, scenario.integration.t_max_s,
+                                            scenario.integration.step_s,
+                                            plan.time_scale.value_or(1.0), scenario.num_robots());
+
+  launcher::LaunchSettings settings;
+  settings.children = launcher::BuildRunPlan(plan, robot_ids);
+  settings.main_child = launcher::kCoordinatorName;
+  settings.outputs_child = launcher::kRecorderName;
+  settings.grace = Milliseconds(a.grace_s);
+  settings.timeout = Milliseconds(timeout_s);
+  settings.domain_id = domain.domain_id;
+
+  launcher::LaunchConsole console;
+  console.Message(core::DescribeScenario(scenario) + "; " + a.mode + ", domain " +
+                      std::to_string(domain.domain_id) + " (" + domain.origin + "), profile " +
+                      (a.profile.empty() ? std::string("default") : a.profile) + "; " +
+                      std::to_string(settings.children.size()) + " processes, timeout " +
+                      launcher::FormatDouble(std::round(timeout_s)) + " s; output in " +
+                      plan.out_dir,
+                  launcher::Stream::kStdout);
+  return launcher::Launch(settings, console).exit_code;
+}
+
+std::function<int()> SetupRun(CLI::App& app) {
+  auto a = std::make_shared<RunArgs>();
+  app.add_option("file", a->file, "Scenario file (YAML, docs/SCENARIO_FORMAT.md)")->required();
+  app.add_option("--out", a->out_dir, "Output directory of the recorder (created if needed)")
+      ->required();
+  app.add_option("--mode", a->mode, "lockstep (default) or realtime")
+      ->check(CLI::IsMember({"lockstep", "realtime"}));
+  a->domain_opt = app.add_option("--domain", a->domain,
+                                 "DDS domain id 0..232; default MOCAM_DOMAIN_ID, else one derived "
+                                 "from the PID in 100..199 (docs/LAUNCHER.md)")
+                      ->check(CLI::Range(0, launcher::kMaxDomainId));
+  app.add_option("--profile", a->profile,
+                 "DDS profile of every process: local, lan or discovery-server (default: "
+                 "MOCAM_DDS_PROFILE, else local)")
+      ->check(CLI::IsMember({"local", "lan", "discovery-server"}));
+  a->rate_opt = app.add_option("--rate", a->rate_hz,
+                               "Real-time control rate in Hz, > 0 "
+                               "(forwarded to the coordinator)")
+                    ->check(CLI::PositiveNumber);
+  a->time_scale_opt = app.add_option("--time-scale", a->time_scale,
+                                     "Scenario seconds per wall-clock second, > 0 (forwarded)")
+                          ->check(CLI::PositiveNumber);
+  a->stale_opt = app.add_option("--stale-timeout-ms", a->stale_timeout_ms,
+                                "Age in ms after which a peer state is absent input, > 0 "
+                                "(forwarded)")
+                     ->check(CLI::PositiveNumber);
+  a->timeout_opt = app.add_option("--timeout", a->timeout_s,
+                                  "Wall-clock bound of the whole run in s, > 0; default from "
+                                  "t_max, the step and the mode (docs/LAUNCHER.md)")
+                       ->check(CLI::PositiveNumber);
+  app.add_option("--grace", a->grace_s,
+                 "Seconds the other processes get to end after the coordinator, and a process "
+                 "between SIGTERM and SIGKILL, > 0 (default 5)")
+      ->check(CLI::PositiveNumber);
+  app.footer(
+      "Starts `mocam recorder`, one `mocam agent` per robot and `mocam coordinator` as separate\n"
+      "processes on this host and prefixes each line they print with [name]. Ctrl-C (SIGINT) or\n"
+      "SIGTERM stops them all: SIGTERM, SIGKILL after --grace; a second signal kills at once.\n"
+      "Exit status: the coordinator's (0 converged, 1 not, 2 bad input); 2 for a bad command\n"
+      "line or scenario (nothing started); 1 for a timeout, a process that cannot start, or a\n"
+      "recorder that failed; 128+N if the coordinator died of signal N; 130 after Ctrl-C.");
+  return [a]() { return RunRun(*a); };
+}
+
+const RegisterCommand kRegisterRun{
+    {"run", "Run a scenario distributed: coordinator, agents and recorder as processes", 35,
+     SetupRun}};
+
+}  // namespace
+}  // namespace mocam::cli

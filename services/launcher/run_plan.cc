@@ -1,0 +1,106 @@
+#include "services/launcher/run_plan.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <system_error>
+
+namespace mocam::launcher {
+namespace {
+
+/// The derived domains in order.
+std::vector<int> DerivedDomains() {
+  std::vector<int> domains;
+  for (int d = kFirstDerivedDomain; d <= kLastDerivedDomain; ++d) domains.push_back(d);
+  return domains;
+}
+
+std::optional<int> ParseDomain(const std::string& text) {
+  int value = 0;
+  const char* end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), end, value);
+  if (ec != std::errc() || ptr != end || value < 0 || value > kMaxDomainId) return std::nullopt;
+  return value;
+}
+
+}  // namespace
+
+std::string AgentName(const std::string& robot_id) { return "agent " + robot_id; }
+
+DomainChoice ChooseDomain(std::optional<int> option, const EnvLookup& env, pid_t pid,
+                          const std::function<bool(int)>& in_use) {
+  if (option) {
+    if (*option < 0 || *option > kMaxDomainId) {
+      throw LaunchConfigError("--domain " + std::to_string(*option) +
+                              ": the DDS domain id must be an integer in [0, " +
+                              std::to_string(kMaxDomainId) + "]");
+    }
+    return {*option, "--domain"};
+  }
+  if (const std::optional<std::string> text = env("MOCAM_DOMAIN_ID"); text && !text->empty()) {
+    const std::optional<int> d = ParseDomain(*text);
+    if (!d) {
+      throw LaunchConfigError("MOCAM_DOMAIN_ID=\"" + *text +
+                              "\": the DDS domain id must be an integer in [0, " +
+                              std::to_string(kMaxDomainId) + "]");
+    }
+    return {*d, "MOCAM_DOMAIN_ID"};
+  }
+  const std::vector<int> domains = DerivedDomains();
+  const std::size_t n = domains.size();
+  const std::size_t first = static_cast<std::size_t>(pid < 0 ? 0 : pid) % n;
+  const std::string origin = "derived from PID " + std::to_string(pid);
+  for (std::size_t k = 0; k < n; ++k) {
+    const int d = domains[(first + k) % n];
+    if (!in_use || !in_use(d)) return {d, origin};
+  }
+  return {domains[first], origin};
+}
+
+std::string FormatDouble(double value) {
+  char buffer[64];
+  const auto [ptr, ec] = std::to_chars(buffer, buffer + sizeof buffer, value);
+  if (ec != std::errc()) return std::to_string(value);
+  return std::string(buffer, ptr);
+}
+
+std::vector<ChildSpec> BuildRunPlan(const RunPlanOptions& o,
+                                    const std::vector<std::string>& robot_ids) {
+  const std::string domain = std::to_string(o.domain_id);
+  auto role = [&](const std::string& name, std::vector<std::string> args) {
+    ChildSpec spec;
+    spec.name = name;
+    spec.program = o.executable;
+    spec.argv.push_back(o.argv0);
+    spec.argv.insert(spec.argv.end(), args.begin(), args.end());
+    spec.argv.insert(spec.argv.end(), {"--domain", domain});
+    if (!o.profile.empty()) spec.argv.insert(spec.argv.end(), {"--profile", o.profile});
+    return spec;
+  };
+
+  std::vector<ChildSpec> plan;
+  plan.push_back(role(kRecorderName, {"recorder", "--out", o.out_dir}));
+  for (const std::string& id : robot_ids)
+    plan.push_back(role(AgentName(id), {"agent", "--id", id}));
+  std::vector<std::string> coordinator = {"coordinator", o.scenario_file, "--mode", o.mode};
+  if (o.rate_hz) coordinator.insert(coordinator.end(), {"--rate", FormatDouble(*o.rate_hz)});
+  if (o.time_scale) {
+    coordinator.insert(coordinator.end(), {"--time-scale", FormatDouble(*o.time_scale)});
+  }
+  if (o.stale_timeout_ms) {
+    coordinator.insert(coordinator.end(),
+                       {"--stale-timeout-ms", std::to_string(*o.stale_timeout_ms)});
+  }
+  plan.push_back(role(kCoordinatorName, coordinator));
+  return plan;
+}
+
+double DefaultTimeoutSeconds(const std::string& mode, double t_max_s, double step_s,
+                             double time_scale, int num_robots) {
+  if (mode == "realtime") return kSetupAllowance_s + 1.5 * t_max_s / time_scale;
+  const double steps = std::ceil(t_max_s / step_s);
+  const double robots_factor = std::max(1.0, static_cast<double>(num_robots) / 4.0);
+  return kSetupAllowance_s + steps * 4.0 * kLockstepStage_s * robots_factor;
+}
+
+}  // namespace mocam::launcher

@@ -1,0 +1,89 @@
+#pragma once
+
+/// @file
+/// What `mocam run` starts: the command line of the coordinator, the recorder and one agent per
+/// robot, the DDS domain of the run and the default wall-clock bound. Pure functions.
+
+#include <sys/types.h>
+
+#include <functional>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "services/launcher/process_supervisor.h"
+
+namespace mocam::launcher {
+
+/// A bad option or environment value of the launcher (exit status 2, nothing started).
+class LaunchConfigError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Child names: "coordinator", "recorder", "agent <robot id>".
+inline constexpr const char* kCoordinatorName = "coordinator";
+inline constexpr const char* kRecorderName = "recorder";
+std::string AgentName(const std::string& robot_id);
+
+/// Largest DDS domain id (the RTPS port formula; same as dds::kMaxDomainId).
+inline constexpr int kMaxDomainId = 232;
+/// Derived domains: 100..149. The rest of 100..199 belongs to the tests, which pass their own
+/// (tests/dds 150..179, tests/integration 180..199).
+inline constexpr int kFirstDerivedDomain = 100;
+inline constexpr int kLastDerivedDomain = 149;
+
+struct DomainChoice {
+  int domain_id = 0;
+  /// "--domain", "MOCAM_DOMAIN_ID", "derived from PID 1234".
+  std::string origin;
+};
+
+using EnvLookup = std::function<std::optional<std::string>(const char* variable)>;
+
+/// The domain of a run: `option` (--domain) if given; else MOCAM_DOMAIN_ID if set and not
+/// empty; else derived from `pid`: domain 100 + (pid mod 50), moving on to the next one
+/// (cyclically within 100..149) while `in_use(domain)` says a live participant of that domain
+/// is on this host (with all taken, the first). Values must be integers in [0, 232]; throws
+/// LaunchConfigError naming the option or variable.
+DomainChoice ChooseDomain(std::optional<int> option, const EnvLookup& env, pid_t pid,
+                          const std::function<bool(int)>& in_use);
+
+/// What the run looks like; every path absolute.
+struct RunPlanOptions {
+  std::string executable;  ///< the mocam binary to run the roles with
+  std::string argv0 = "mocam";
+  std::string scenario_file;
+  std::string out_dir;
+  int domain_id = 0;
+  std::string mode = "lockstep";  ///< lockstep | realtime
+  std::string profile;            ///< empty: the children's default (MOCAM_DDS_PROFILE, local)
+  std::optional<double> rate_hz;
+  std::optional<double> time_scale;
+  std::optional<int> stale_timeout_ms;
+};
+
+/// The recorder, one agent per robot id (in the order given) and the coordinator, last:
+///   mocam recorder --out DIR --domain N [--profile P]
+///   mocam agent --id ROBOT --domain N [--profile P]
+///   mocam coordinator FILE --domain N --mode M [--rate HZ] [--time-scale X]
+///                     [--stale-timeout-ms MS] [--profile P]
+std::vector<ChildSpec> BuildRunPlan(const RunPlanOptions& options,
+                                    const std::vector<std::string>& robot_ids);
+
+/// Time allowed for starting, discovery, the end and the figures, s.
+inline constexpr double kSetupAllowance_s = 60.0;
+/// Lock-step: wall time allowed per RK4 stage exchange (4 per step) per 4 robots, s.
+inline constexpr double kLockstepStage_s = 0.002;
+
+/// The default --timeout, s: generous, a bound for a hung run, not an estimate.
+///   realtime: kSetupAllowance_s + 1.5 · t_max / time_scale
+///   lockstep: kSetupAllowance_s + (t_max / h) · 4 · kLockstepStage_s · max(1, N / 4)
+double DefaultTimeoutSeconds(const std::string& mode, double t_max_s, double step_s,
+                             double time_scale, int num_robots);
+
+/// Shortest text that reads back as `value` ("20", "0.5", "1e-05").
+std::string FormatDouble(double value);
+
+}  // namespace mocam::launcher
