@@ -111,10 +111,12 @@ RealtimeAgent::Tick RealtimeAgent::Step(
     }
   }
   if (tick.holding) last_input_.setZero();
-  plant_->Command(command, dt_s);
+  // The sample is the state at t_s with the velocity commanded for [t_s, t_s + dt]: a receiver
+  // extrapolates z + v (t − t_s) exactly for the simulated plant.
   last_velocity_ = command;
-  ++step_;
   tick.sample = Current(t_s);
+  plant_->Command(command, dt_s);
+  ++step_;
   return tick;
 }
 

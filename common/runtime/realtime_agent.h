@@ -43,7 +43,8 @@ class RealtimeAgent {
     std::string reason;   ///< why it held ("" when not)
   };
 
-  /// One control period of `dt_s` seconds of scenario time ending at scenario time `t_s`.
+  /// One control period of `dt_s` seconds of scenario time starting at scenario time `t_s`:
+  /// the returned sample holds the state at t_s and the velocity commanded until t_s + dt_s.
   /// `latest(peer)` returns the freshest admitted sample of a peer, or nullopt.
   Tick Step(const std::function<std::optional<PeerState>(int peer)>& latest, double t_s,
             double dt_s);

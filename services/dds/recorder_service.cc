@@ -113,16 +113,12 @@ class Recorder {
       } else {
         const Clock::time_point now = Clock::now();
         if (now >= next_record) {
-          const double t =
-              std::chrono::duration<double>(now - start).count() * run_.run.time_scale;
-          RecordLatest(t, /*last=*/end.has_value());
+          RecordLatest(/*last=*/end.has_value());
           next_record += record_period;
           if (next_record < now) next_record = now + record_period;
         }
         if (end) {
-          const double t =
-              std::chrono::duration<double>(now - start).count() * run_.run.time_scale;
-          RecordLatest(t, /*last=*/true);
+          RecordLatest(/*last=*/true);
           stop_reason_ = *end;
           break;
         }
@@ -151,11 +147,12 @@ class Recorder {
     }
   }
 
-  /// Real time: a row from the latest state of every robot, with the velocities they published.
-  void RecordLatest(double t, bool last) {
-    if (rows_at_t_.count(t) != 0) return;
-    const auto x = observer_.LatestState();
-    if (!x) return;
+  /// Real time: a row from the latest state of every robot, aligned to the newest sample's time
+  /// (RunObserver::AlignedLatestState), with the velocities and inputs they published.
+  void RecordLatest(bool last) {
+    double t = 0.0;
+    const auto x = observer_.AlignedLatestState(&t);
+    if (!x || (last_row_t_ && t <= *last_row_t_)) return;
     core::TraceRow row = core::MakeTraceRow(system_, scenario_, t, *x);
     for (const auto& [robot, s] : observer_.latest()) {
       row.velocity[static_cast<std::size_t>(robot)] = s.velocity;
@@ -163,7 +160,7 @@ class Recorder {
     }
     monitor_.Add(t, row.position, row.L);
     trace_.Append(row);
-    rows_at_t_.insert(t);
+    last_row_t_ = t;
     if (last) finished_ = true;
   }
 
@@ -196,7 +193,7 @@ class Recorder {
   core::RunMonitor monitor_;
   io::TraceCsvWriter trace_;
   std::unique_ptr<StateReaders> readers_;
-  std::set<double> rows_at_t_;
+  std::optional<double> last_row_t_;
   bool finished_ = false;
   std::string stop_reason_;
 };

@@ -1,5 +1,7 @@
 #include "services/dds/run_observer.h"
 
+#include <cmath>
+
 #include "common/core/simulator.h"
 
 namespace mocam::services {
@@ -39,6 +41,28 @@ std::optional<core::StateVector> RunObserver::LatestState() const {
       x[layout.p(robot) + 1] = s.position.y();
     }
   }
+  return x;
+}
+
+std::optional<core::StateVector> RunObserver::AlignedLatestState(double* t_s) const {
+  const core::StateLayout layout(run_.scenario);
+  if (static_cast<int>(latest_.size()) < layout.num_robots()) return std::nullopt;
+  double t = latest_.begin()->second.t_s;
+  for (const auto& [robot, s] : latest_) t = std::max(t, s.t_s);
+  core::StateVector x(layout.size(), 0.0);
+  for (const auto& [robot, s] : latest_) {
+    const core::Vec2 z = s.position + s.velocity * (t - s.t_s);
+    if (layout.is_shadower(robot)) {
+      const int j = robot - layout.num_shadowees();
+      const core::Vec2 d = z - run_.scenario.shadowers[static_cast<std::size_t>(j)].focal_point;
+      x[layout.r(j)] = d.norm();
+      x[layout.theta(j)] = std::atan2(d.y(), d.x());
+    } else {
+      x[layout.p(robot)] = z.x();
+      x[layout.p(robot) + 1] = z.y();
+    }
+  }
+  *t_s = t;
   return x;
 }
 

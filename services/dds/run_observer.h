@@ -31,6 +31,12 @@ class RunObserver {
   /// Real time: the state of (1) from the latest admitted sample of every robot, or nullopt
   /// while a robot has published none.
   std::optional<core::StateVector> LatestState() const;
+  /// Real time: the state of (1) at the time of the newest latest sample, every robot's
+  /// position extrapolated from its latest sample with the velocity it published
+  /// (z + v (t − t_s)), so that a recorded row does not join robots as they were at different
+  /// instants. nullopt while a robot has published none. `t_s` receives the time.
+  std::optional<core::StateVector> AlignedLatestState(double* t_s) const;
+
   /// Latest admitted sample of every robot that has one, by robot index.
   const std::map<int, runtime::RobotSample>& latest() const { return latest_; }
 

@@ -33,13 +33,8 @@ mocam_integration_test(lockstep_paper2 ARGS ${S}/paper-scenario-2.yaml lockstep
   ENV EXPECT_EQUAL_TO_SIMULATE=1)
 mocam_integration_test(lockstep_two_hunters_one_prey
   ARGS ${S}/two-hunters-one-prey.yaml lockstep ENV EXPECT_EQUAL_TO_SIMULATE=1)
-# Five agents in lock-step stall now and then on this 2-core machine (a sample lost to one
-# reader under load; republication on a stall repairs most, not all): run by hand with
-# `ctest -L manual`, see docs/DDS.md, "Known limits".
 mocam_integration_test(lockstep_two_prey_three_hunters
   ARGS ${S}/two-prey-three-hunters.yaml lockstep ENV EXPECT_EQUAL_TO_SIMULATE=1)
-set_tests_properties(integration.lockstep_two_prey_three_hunters PROPERTIES
-  LABELS manual DISABLED TRUE)
 mocam_integration_test(realtime_paper2
   ARGS ${S}/paper-scenario-2.yaml realtime --time-scale 10 --rate 50 ENV RT_L_TOLERANCE=1e-3)
 mocam_integration_test(realtime_eight_robots
