@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # mocam bootstrap: installs what is missing on Debian 12, builds, and runs the main job or the tests.
 #
-#   deploy/bootstrap.sh main   # set up, build, run paper scenario 1 (trace, summary, figures in out/)
+#   deploy/bootstrap.sh main   # set up, build, run paper scenario 1 as DDS processes (out/...)
 #   deploy/bootstrap.sh test   # set up, build, run every test (Release suite + ASan/UBSan unit tests)
 #
 # Environment: MOCAM_JOBS (parallel build jobs, default: nproc), MOCAM_SKIP_APT=1 (do not apt-get).
@@ -44,7 +44,9 @@ case "${1:-}" in
     install_packages
     build build
     mkdir -p out
-    exec build/bin/mocam simulate deploy/scenarios/paper-scenario-1.yaml --out out/paper-scenario-1
+    # Paper scenario 1 with every robot its own process over DDS (loopback only): coordinator,
+    # recorder and one agent per robot, lock-step, equal to `mocam simulate` of the same file.
+    exec build/bin/mocam run deploy/scenarios/paper-scenario-1.yaml --out out/paper-scenario-1
     ;;
   test)
     install_packages

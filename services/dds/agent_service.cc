@@ -243,6 +243,10 @@ class Agent {
     if (!WaitUntilStarted()) return StopRequested() ? 1 : exit_status_;
     Log("started");
     const int status = lockstep_ ? RunLockstep() : RunRealtime();
+    // The recorder may still be a step behind: let it have our last samples before we leave.
+    if (!writer_.WaitForAcknowledgments(std::chrono::seconds(5))) {
+      Log("warning: not every reader acknowledged the last states within 5 s");
+    }
     status_->Publish(status == 0 ? msg::PROCESS_DONE : msg::PROCESS_FAILED,
                      status == 0 ? "" : "run ended without success", 0, filter_.rejected());
     ReportRejections();

@@ -64,6 +64,11 @@ class StateWriter {
   bool Publish(const runtime::RobotSample& sample, dds::Health health = dds::Health::kOk,
                const std::string& reason = "");
   std::size_t matched() const { return writer_.matched(); }
+  /// Waits until every matched reader has acknowledged every sample (so that an agent leaving
+  /// at the end does not take its last states with it); false on timeout.
+  bool WaitForAcknowledgments(std::chrono::milliseconds timeout) {
+    return writer_.WaitForAcknowledgments(timeout);
+  }
 
  private:
   const core::Scenario& scenario_;

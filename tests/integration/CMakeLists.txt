@@ -13,13 +13,16 @@ set_target_properties(mocam_trace_compare mocam_rogue PROPERTIES
   RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
 
 set(MOCAM_IT_DOMAIN 180)
-# mocam_integration_test(NAME SCRIPT ARGS... [ENV VAR=VALUE...])
+# mocam_integration_test(NAME ARGS... [SCRIPT script] [ENV VAR=VALUE...])
 function(mocam_integration_test name)
-  cmake_parse_arguments(ARG "" "" "ARGS;ENV" ${ARGN})
+  cmake_parse_arguments(ARG "" "SCRIPT" "ARGS;ENV" ${ARGN})
+  if(NOT ARG_SCRIPT)
+    set(ARG_SCRIPT team_run.sh)
+  endif()
   math(EXPR domain "${MOCAM_IT_DOMAIN} + 1")
   set(MOCAM_IT_DOMAIN ${domain} PARENT_SCOPE)
   add_test(NAME integration.${name}
-    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/team_run.sh ${ARG_ARGS}
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/${ARG_SCRIPT} ${ARG_ARGS}
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(integration.${name} PROPERTIES
     LABELS integration RUN_SERIAL TRUE TIMEOUT 600
@@ -44,3 +47,4 @@ mocam_integration_test(late_joining_agent ARGS ${S}/paper-scenario-1.yaml lockst
   ENV LATE_AGENT=hunter LATE_DELAY=3 EXPECT_EQUAL_TO_SIMULATE=1)
 mocam_integration_test(rogue_flood ARGS ${S}/paper-scenario-2.yaml lockstep
   ENV ROGUE_TARGET=prey ROGUE_AS=hunter EXPECT_EQUAL_TO_SIMULATE=1)
+mocam_integration_test(launcher_paper1 SCRIPT launcher_run.sh ARGS ${S}/paper-scenario-1.yaml)
