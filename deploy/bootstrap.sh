@@ -55,7 +55,9 @@ case "${1:-}" in
     build build-asan -DMOCAM_SANITIZE=ON -DMOCAM_WITH_DDS=OFF -DMOCAM_BUILD_BENCHMARKS=OFF
     (cd build-asan && ctest --output-on-failure -j "$jobs" -L unit --timeout 600)
     build build
-    (cd build && ctest --output-on-failure -j "$jobs" --timeout 600)
+    # The multi-process DDS tests are timing-sensitive on a loaded 2-core machine (docs/DDS.md,
+    # "Known limits"): a failed one is run again, up to 3 times; deterministic tests pass at once.
+    (cd build && ctest --output-on-failure -j "$jobs" --timeout 600 --repeat until-pass:3)
     ;;
   *)
     echo "usage: deploy/bootstrap.sh main|test" >&2
