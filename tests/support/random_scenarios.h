@@ -27,6 +27,7 @@
 
 #include "common/core/scenario.h"
 #include "common/core/state.h"
+#include "tests/support/paper_scenarios.h"
 
 namespace mocam::testing {
 
@@ -368,6 +369,47 @@ inline core::StateVector RandomState(const core::Scenario& s, Random& rng,
     placed.push_back(i);
   }
   return x;
+}
+
+
+/// A point at which to test a property: a scenario and a state x inside its domain D.
+struct StateSample {
+  core::Scenario scenario;
+  core::StateVector x;
+};
+
+/// The paper's case (scenarios 1 and 2 alternately) at `count` random states in D, θ off the
+/// CCL too (L is defined on all of D).
+inline std::vector<StateSample> PaperSamples(std::uint64_t seed, int count) {
+  Random rng(seed);
+  std::vector<StateSample> out;
+  for (int n = 0; n < count; ++n) {
+    core::Scenario s = n % 2 == 0 ? PaperScenario1() : PaperScenario2();
+    RandomStateOptions o;
+    o.half_width = 40.0;
+    o.max_r_factor = 0.7;
+    out.push_back({s, RandomState(s, rng, o)});
+  }
+  return out;
+}
+
+/// Random multi-robot scenarios (1–3 shadowees, 1–5 shadowers, 0–3 obstacles, every fifth with
+/// η = 0), `per_scenario` random states in D each.
+inline std::vector<StateSample> MultiRobotSamples(std::uint64_t seed, int scenarios,
+                                                  int per_scenario, bool speed_limits = false) {
+  Random rng(seed);
+  std::vector<StateSample> out;
+  for (int n = 0; n < scenarios; ++n) {
+    RandomScenarioOptions o;
+    o.num_shadowees = rng.Int(1, 3);
+    o.num_shadowers = rng.Int(1, 5);
+    o.num_obstacles = rng.Int(0, 3);
+    o.speed_limits = speed_limits;
+    if (n % 5 == 0) o.eta = 0.0;
+    const core::Scenario s = RandomScenario(rng, o);
+    for (int m = 0; m < per_scenario; ++m) out.push_back({s, RandomState(s, rng)});
+  }
+  return out;
 }
 
 }  // namespace mocam::testing

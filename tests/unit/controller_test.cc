@@ -29,43 +29,11 @@ using testing::RandomStateOptions;
 std::size_t U(int i) { return static_cast<std::size_t>(i); }
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-struct Sample {
-  Scenario scenario;
-  StateVector x;
-};
+using Sample = testing::StateSample;
+using testing::MultiRobotSamples;
+using testing::PaperSamples;
 
-// The paper's case (scenarios 1 and 2 alternately) at random states in D, θ off the CCL too.
-std::vector<Sample> PaperSamples(std::uint64_t seed, int count) {
-  Random rng(seed);
-  std::vector<Sample> out;
-  for (int n = 0; n < count; ++n) {
-    Scenario s = n % 2 == 0 ? testing::PaperScenario1() : testing::PaperScenario2();
-    RandomStateOptions o;
-    o.half_width = 40.0;
-    o.max_r_factor = 0.7;
-    out.push_back({s, RandomState(s, rng, o)});
-  }
-  return out;
-}
 
-// Random multi-robot scenarios (1–3 shadowees, 1–5 shadowers, 0–3 obstacles, every fifth with
-// η = 0), `per_scenario` random states in D each.
-std::vector<Sample> MultiRobotSamples(std::uint64_t seed, int scenarios, int per_scenario,
-                                      bool speed_limits = false) {
-  Random rng(seed);
-  std::vector<Sample> out;
-  for (int n = 0; n < scenarios; ++n) {
-    RandomScenarioOptions o;
-    o.num_shadowees = rng.Int(1, 3);
-    o.num_shadowers = rng.Int(1, 5);
-    o.num_obstacles = rng.Int(0, 3);
-    o.speed_limits = speed_limits;
-    if (n % 5 == 0) o.eta = 0.0;
-    const Scenario s = RandomScenario(rng, o);
-    for (int m = 0; m < per_scenario; ++m) out.push_back({s, RandomState(s, rng)});
-  }
-  return out;
-}
 
 std::vector<Sample> AllSamples(std::uint64_t seed) {
   std::vector<Sample> out = PaperSamples(seed, 200);

@@ -41,43 +41,11 @@ double FdTolerance(double grad_scale, double L, double coordinate) {
          1e-9 * std::abs(L) / std::max(1.0, std::abs(coordinate));
 }
 
-// A point at which to test: a scenario, the state x and the positions z.
-struct Sample {
-  Scenario scenario;
-  StateVector x;
-};
+using Sample = testing::StateSample;
+using testing::MultiRobotSamples;
+using testing::PaperSamples;
 
-// 200 points of the paper's case, half scenario 1 (no obstacle), half scenario 2 (one obstacle),
-// at random states inside D (θ off the CCL too: L is defined on all of D).
-std::vector<Sample> PaperSamples(std::uint64_t seed, int count) {
-  Random rng(seed);
-  std::vector<Sample> out;
-  for (int n = 0; n < count; ++n) {
-    Scenario s = n % 2 == 0 ? testing::PaperScenario1() : testing::PaperScenario2();
-    RandomStateOptions o;
-    o.half_width = 40.0;
-    o.max_r_factor = 0.7;
-    out.push_back({s, RandomState(s, rng, o)});
-  }
-  return out;
-}
 
-// Random multi-robot scenarios: 1–3 shadowees, 1–5 shadowers (several chasing one shadowee),
-// 0–3 obstacles, safety radii, every fifth with η = 0; `per_scenario` states in each.
-std::vector<Sample> MultiRobotSamples(std::uint64_t seed, int scenarios, int per_scenario) {
-  Random rng(seed);
-  std::vector<Sample> out;
-  for (int n = 0; n < scenarios; ++n) {
-    RandomScenarioOptions o;
-    o.num_shadowees = rng.Int(1, 3);
-    o.num_shadowers = rng.Int(1, 5);
-    o.num_obstacles = rng.Int(0, 3);
-    if (n % 5 == 0) o.eta = 0.0;
-    const Scenario s = RandomScenario(rng, o);
-    for (int m = 0; m < per_scenario; ++m) out.push_back({s, RandomState(s, rng)});
-  }
-  return out;
-}
 
 double LOfState(const LyapunovFunction& L, const Scenario& s, const StateVector& x) {
   std::vector<Vec2> z;
