@@ -81,6 +81,21 @@ struct IntegrationOptions {
   bool stop_when_converged = true;  ///< end at the first instant every robot has arrived/captured
 };
 
+/// How the robots of a distributed run step (MATH.md C).
+enum class RunMode {
+  kLockstep,  ///< each robot computes step n + 1 from the states of step n; equals the simulator
+  kRealtime,  ///< each robot at its own rate on the freshest states it has
+};
+
+/// The settings of a distributed run (`mocam run`, `mocam coordinator`); the command line may
+/// override each. Not used by the central simulator.
+struct RunOptions {
+  RunMode mode = RunMode::kLockstep;
+  double control_rate_hz = 50.0;  ///< real time: every agent's control rate, Hz (wall clock)
+  double time_scale = 1.0;        ///< real time: scenario seconds per wall-clock second
+  int stale_timeout_ms = 500;     ///< a peer state older than this is absent input, ms
+};
+
 /// Everything that defines a run. Indices: robot i < M is shadowee i, robot M + j is shadower j.
 struct Scenario {
   int version = 1;
@@ -95,6 +110,7 @@ struct Scenario {
   /// ε_capture > 0, m: shadower j is captured on σ(j) when |q_j − p_σ(j)| ≤ ε_capture.
   double capture_radius = 0.5;
   IntegrationOptions integration;
+  RunOptions run;
 
   int num_shadowees() const { return static_cast<int>(shadowees.size()); }
   int num_shadowers() const { return static_cast<int>(shadowers.size()); }

@@ -23,7 +23,9 @@ namespace {
 using Keys = std::vector<std::string>;
 
 const Keys kTopLevelKeys = {"version",  "name",        "description", "eta",       "capture_radius",
-                            "defaults", "integration", "shadowees",   "shadowers", "obstacles"};
+                            "defaults", "integration", "run",         "shadowees",   "shadowers",
+                            "obstacles"};
+const Keys kRunKeys = {"mode", "control_rate_hz", "time_scale", "stale_timeout_ms"};
 const Keys kDefaultsKeys = {"gains", "safety_radius", "target_radius", "max_speed"};
 const Keys kIntegrationKeys = {
     "method", "step", "t_max", "record_interval", "abs_tol", "rel_tol", "stop_when_converged"};
@@ -396,6 +398,7 @@ class Parser {
     if (const YAML::Node n = Get(root, "integration"); n.IsDefined()) {
       ReadIntegration(n, &s.integration);
     }
+    if (const YAML::Node n = Get(root, "run"); n.IsDefined()) ReadRun(n, &s.run);
 
     // Shadowees first whatever the order in the file: shadowers refer to them by id.
     const YAML::Node shadowees = Require(root, "", "shadowees");
@@ -515,6 +518,33 @@ class Parser {
     }
     if (const YAML::Node v = Get(n, "stop_when_converged"); v.IsDefined()) {
       o->stop_when_converged = Bool(v, "integration.stop_when_converged");
+    }
+  }
+
+  void ReadRun(const YAML::Node& n, RunOptions* o) {
+    ExpectMap(n, "run", kRunKeys, "distributed run options");
+    if (const YAML::Node v = Get(n, "mode"); v.IsDefined()) {
+      const std::string mode = Text(v, "run.mode");
+      if (mode == "lockstep") {
+        o->mode = RunMode::kLockstep;
+      } else if (mode == "realtime") {
+        o->mode = RunMode::kRealtime;
+      } else {
+        Fail("run.mode", Printable(mode), "must be one of: lockstep, realtime");
+      }
+    }
+    if (const YAML::Node v = Get(n, "control_rate_hz"); v.IsDefined()) {
+      o->control_rate_hz = Number(v, "run.control_rate_hz", Bound::kPositive);
+    }
+    if (const YAML::Node v = Get(n, "time_scale"); v.IsDefined()) {
+      o->time_scale = Number(v, "run.time_scale", Bound::kPositive);
+    }
+    if (const YAML::Node v = Get(n, "stale_timeout_ms"); v.IsDefined()) {
+      const double ms = Number(v, "run.stale_timeout_ms", Bound::kPositive);
+      if (ms != std::floor(ms) || ms > 600000.0) {
+        Fail("run.stale_timeout_ms", FormatNumber(ms), "must be a whole number of ms, 1..600000");
+      }
+      o->stale_timeout_ms = static_cast<int>(ms);
     }
   }
 

@@ -42,6 +42,11 @@ std::string ScenarioToYaml(const Scenario& s) {
       << "  abs_tol: " << Num(i.abs_tol) << "\n"
       << "  rel_tol: " << Num(i.rel_tol) << "\n"
       << "  stop_when_converged: " << (i.stop_when_converged ? "true" : "false") << "\n";
+  out << "run:\n"
+      << "  mode: " << (s.run.mode == RunMode::kLockstep ? "lockstep" : "realtime") << "\n"
+      << "  control_rate_hz: " << Num(s.run.control_rate_hz) << "\n"
+      << "  time_scale: " << Num(s.run.time_scale) << "\n"
+      << "  stale_timeout_ms: " << s.run.stale_timeout_ms << "\n";
   out << "shadowees:\n";
   for (const Shadowee& e : s.shadowees) {
     out << "  - id: " << e.id << "\n"

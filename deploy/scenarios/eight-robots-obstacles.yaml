@@ -26,6 +26,13 @@ integration:
   record_interval: 0.1
   stop_when_converged: true
 
+# A distributed run of this scenario (mocam run, mocam coordinator) goes in real time unless the
+# command line says otherwise: every agent at 50 Hz, 10 scenario seconds per wall second.
+run:
+  mode: realtime
+  control_rate_hz: 50
+  time_scale: 10
+  stale_timeout_ms: 500
 shadowees:
   - id: prey_1
     position: [0, 0]

@@ -44,6 +44,7 @@ struct RunArgs {
   double timeout_s = 0.0;
   double grace_s = kDefaultGrace_s;
   CLI::Option* domain_opt = nullptr;
+  CLI::Option* mode_opt = nullptr;
   CLI::Option* rate_opt = nullptr;
   CLI::Option* time_scale_opt = nullptr;
   CLI::Option* stale_opt = nullptr;
@@ -116,16 +117,22 @@ int RunRun(const RunArgs& a) {
   plan.scenario_file = fs::absolute(a.file).string();
   plan.out_dir = out_dir.string();
   plan.domain_id = domain.domain_id;
-  plan.mode = a.mode;
+  // Unset options come from the scenario's run block (the coordinator applies the same rule).
+  const std::string mode =
+      a.mode_opt->count() > 0
+          ? a.mode
+          : (scenario.run.mode == core::RunMode::kRealtime ? "realtime" : "lockstep");
+  plan.mode = mode;
   plan.profile = a.profile;
-  if (a.rate_opt->count() > 0) plan.rate_hz = a.rate_hz;
-  if (a.time_scale_opt->count() > 0) plan.time_scale = a.time_scale;
-  if (a.stale_opt->count() > 0) plan.stale_timeout_ms = a.stale_timeout_ms;
+  plan.rate_hz = a.rate_opt->count() > 0 ? a.rate_hz : scenario.run.control_rate_hz;
+  plan.time_scale = a.time_scale_opt->count() > 0 ? a.time_scale : scenario.run.time_scale;
+  plan.stale_timeout_ms =
+      a.stale_opt->count() > 0 ? a.stale_timeout_ms : scenario.run.stale_timeout_ms;
 
   const double timeout_s =
       a.timeout_opt->count() > 0
           ? a.timeout_s
-          : launcher::DefaultTimeoutSeconds(a.mode, scenario.integration.t_max_s,
+          : launcher::DefaultTimeoutSeconds(mode, scenario.integration.t_max_s,
                                             scenario.integration.step_s,
                                             plan.time_scale.value_or(1.0), scenario.num_robots());
 
@@ -138,7 +145,7 @@ int RunRun(const RunArgs& a) {
   settings.domain_id = domain.domain_id;
 
   launcher::LaunchConsole console;
-  console.Message(core::DescribeScenario(scenario) + "; " + a.mode + ", domain " +
+  console.Message(core::DescribeScenario(scenario) + "; " + mode + ", domain " +
                       std::to_string(domain.domain_id) + " (" + domain.origin + "), profile " +
                       (a.profile.empty() ? std::string("default") : a.profile) + "; " +
                       std::to_string(settings.children.size()) + " processes, timeout " +
@@ -153,8 +160,10 @@ std::function<int()> SetupRun(CLI::App& app) {
   app.add_option("file", a->file, "Scenario file (YAML, docs/SCENARIO_FORMAT.md)")->required();
   app.add_option("--out", a->out_dir, "Output directory of the recorder (created if needed)")
       ->required();
-  app.add_option("--mode", a->mode, "lockstep (default) or realtime")
-      ->check(CLI::IsMember({"lockstep", "realtime"}));
+  a->mode_opt = app.add_option("--mode", a->mode,
+                               "lockstep or realtime (default: the scenario's run.mode, else "
+                               "lockstep)")
+                    ->check(CLI::IsMember({"lockstep", "realtime"}));
   a->domain_opt = app.add_option("--domain", a->domain,
                                  "DDS domain id 0..232; default MOCAM_DOMAIN_ID, else one derived "
                                  "from the PID in 100..199 (docs/LAUNCHER.md)")

@@ -23,15 +23,19 @@ int Guarded(const std::function<int()>& run) {
 std::function<int()> SetupCoordinator(CLI::App& app) {
   auto o = std::make_shared<services::CoordinatorOptions>();
   app.add_option("FILE", o->scenario_file, "scenario file (YAML)")->required();
-  app.add_option("--mode", o->mode, "lockstep (default) or realtime")
+  app.add_option("--mode", o->mode,
+                 "lockstep or realtime (default: the scenario's run.mode, else lockstep)")
       ->check(CLI::IsMember({"lockstep", "realtime"}));
-  app.add_option("--rate", o->control_rate_hz, "real time: control rate of every agent, Hz")
+  app.add_option("--rate", o->control_rate_hz,
+                 "real time: control rate of every agent, Hz (default: run.control_rate_hz)")
       ->check(CLI::PositiveNumber);
   app.add_option("--time-scale", o->time_scale,
-                 "real time: scenario seconds per wall-clock second (10 runs 200 s in 20 s)")
+                 "real time: scenario seconds per wall-clock second, 10 runs 200 s in 20 s "
+                 "(default: run.time_scale)")
       ->check(CLI::PositiveNumber);
   app.add_option("--stale-timeout-ms", o->stale_timeout_ms,
-                 "a robot silent this long is stale; agents needing it hold still")
+                 "a robot silent this long is stale; agents needing it hold still (default: "
+                 "run.stale_timeout_ms)")
       ->check(CLI::Range(1, 600000));
   app.add_flag("!--no-recorder", o->expect_recorder,
                "do not wait for a recorder (robots started by hand, nothing recorded)");

@@ -28,16 +28,22 @@ dds::RunSettings MakeRunSettings(const CoordinatorOptions& o, const core::Scenar
   dds::RunSettings run;
   std::random_device random;
   run.run_id = (static_cast<std::uint64_t>(random()) << 32) | random() | 1u;
-  if (o.mode == "lockstep") {
-    run.mode = dds::RunMode::kLockstep;
-  } else if (o.mode == "realtime") {
-    run.mode = dds::RunMode::kRealtime;
-  } else {
-    throw core::ScenarioError({}, "--mode", o.mode, "must be lockstep or realtime");
+  // The scenario's run block, then the command line.
+  const core::RunOptions& defaults = scenario.run;
+  run.mode = defaults.mode == core::RunMode::kRealtime ? dds::RunMode::kRealtime
+                                                      : dds::RunMode::kLockstep;
+  if (o.mode) {
+    if (*o.mode == "lockstep") {
+      run.mode = dds::RunMode::kLockstep;
+    } else if (*o.mode == "realtime") {
+      run.mode = dds::RunMode::kRealtime;
+    } else {
+      throw core::ScenarioError({}, "--mode", *o.mode, "must be lockstep or realtime");
+    }
   }
-  run.control_rate_hz = o.control_rate_hz;
-  run.time_scale = o.time_scale;
-  run.stale_timeout = milliseconds(o.stale_timeout_ms);
+  run.control_rate_hz = o.control_rate_hz.value_or(defaults.control_rate_hz);
+  run.time_scale = o.time_scale.value_or(defaults.time_scale);
+  run.stale_timeout = milliseconds(o.stale_timeout_ms.value_or(defaults.stale_timeout_ms));
   run.start_unix_ns = NowUnixNs();
   const std::vector<std::string> errors = dds::ValidateRunSettings(run);
   if (!errors.empty()) throw core::ScenarioError({}, "run settings", "", errors.front());

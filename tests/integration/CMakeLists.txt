@@ -40,9 +40,9 @@ mocam_integration_test(lockstep_two_prey_three_hunters
   ARGS ${S}/two-prey-three-hunters.yaml lockstep ENV EXPECT_EQUAL_TO_SIMULATE=1)
 mocam_integration_test(realtime_paper2
   ARGS ${S}/paper-scenario-2.yaml realtime --time-scale 10 --rate 50 ENV RT_L_TOLERANCE=1e-3)
+# The mode, rate and time scale come from the scenario's run block here.
 mocam_integration_test(realtime_eight_robots
-  ARGS ${S}/eight-robots-obstacles.yaml realtime --time-scale 10 --rate 50
-  ENV RT_L_TOLERANCE=1e-3)
+  ARGS ${S}/eight-robots-obstacles.yaml from-scenario ENV RT_L_TOLERANCE=1e-3)
 mocam_integration_test(late_joining_agent ARGS ${S}/paper-scenario-1.yaml lockstep
   ENV LATE_AGENT=hunter LATE_DELAY=3 EXPECT_EQUAL_TO_SIMULATE=1)
 mocam_integration_test(rogue_flood ARGS ${S}/paper-scenario-2.yaml lockstep

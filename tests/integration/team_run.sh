@@ -2,7 +2,7 @@
 # A run with every robot its own process: coordinator, recorder and one agent per robot,
 # started here one by one (as a robot team would on separate machines).
 #
-#   team_run.sh SCENARIO MODE [coordinator options...]
+#   team_run.sh SCENARIO MODE [coordinator options...]   (MODE from-scenario: its run.mode)
 #
 # Environment knobs: LATE_AGENT=<id> and LATE_DELAY=<s> start that agent late; ROGUE_TARGET and
 # ROGUE_AS run mocam_rogue against the run; EXPECT_EQUAL_TO_SIMULATE=1 compares the trace with
@@ -12,7 +12,9 @@ here=$(cd "$(dirname "$0")" && pwd)
 source "$here/lib.sh"
 scenario=$1; mode=$2; shift 2
 
-start coordinator "$MOCAM" coordinator "$scenario" --mode "$mode" "$@"
+mode_args=()
+[[ $mode != from-scenario ]] && mode_args=(--mode "$mode")  # else the run block decides
+start coordinator "$MOCAM" coordinator "$scenario" "${mode_args[@]}" "$@"
 start recorder "$MOCAM" recorder --out "$WORK/run"
 for id in $(robot_ids "$scenario"); do
   [[ $id == "${LATE_AGENT:-}" ]] && continue

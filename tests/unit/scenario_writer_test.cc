@@ -40,6 +40,10 @@ TEST(ScenarioWriterTest, RoundTripsEveryDeployScenario) {
     EXPECT_EQ(a.integration.abs_tol, b.integration.abs_tol);
     EXPECT_EQ(a.integration.rel_tol, b.integration.rel_tol);
     EXPECT_EQ(a.integration.stop_when_converged, b.integration.stop_when_converged);
+    EXPECT_EQ(a.run.mode, b.run.mode);
+    EXPECT_EQ(a.run.control_rate_hz, b.run.control_rate_hz);
+    EXPECT_EQ(a.run.time_scale, b.run.time_scale);
+    EXPECT_EQ(a.run.stale_timeout_ms, b.run.stale_timeout_ms);
     ASSERT_EQ(a.shadowees.size(), b.shadowees.size());
     for (std::size_t k = 0; k < a.shadowees.size(); ++k) {
       EXPECT_EQ(a.shadowees[k].id, b.shadowees[k].id);
