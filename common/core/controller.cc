@@ -13,8 +13,8 @@ void PositionsOf(const Scenario& scenario, const StateLayout& layout,
   for (int i : robots) {
     if (layout.is_shadower(i)) {
       const int j = i - layout.num_shadowees();
-      (*z)[U(i)] = scenario.shadowers[U(j)].focal_point +
-                   x[layout.r(j)] * UnitVector(x[layout.theta(j)]);
+      (*z)[U(i)] =
+          scenario.shadowers[U(j)].focal_point + x[layout.r(j)] * UnitVector(x[layout.theta(j)]);
     } else {
       (*z)[U(i)] = Vec2(x[layout.p(i)], x[layout.p(i) + 1]);
     }
@@ -83,8 +83,8 @@ double AllInputs(const LyapunovFunction& L, const StateVector& x, ControllerWork
   return L_dot;
 }
 
-bool ShareInput(const LyapunovFunction& L, int robot, const StateVector& x,
-                ControllerWorkspace* ws, ControlInput* input) {
+bool ShareInput(const LyapunovFunction& L, int robot, const StateVector& x, ControllerWorkspace* ws,
+                ControlInput* input) {
   const Scenario& scenario = L.scenario();
   const StateLayout layout(scenario);
   ws->z.resize(U(L.num_robots()));

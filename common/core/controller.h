@@ -50,7 +50,7 @@ double AllInputs(const LyapunovFunction& L, const StateVector& x, ControllerWork
 /// The input of one robot only, evaluating only its share of L (what an agent computes).
 /// Reads the states of L.RequiredRobots(robot) from x; the rest of x is ignored.
 /// Returns false when a term it needs is outside D.
-bool ShareInput(const LyapunovFunction& L, int robot, const StateVector& x,
-                ControllerWorkspace* ws, ControlInput* input);
+bool ShareInput(const LyapunovFunction& L, int robot, const StateVector& x, ControllerWorkspace* ws,
+                ControlInput* input);
 
 }  // namespace mocam::core

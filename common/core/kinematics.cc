@@ -25,8 +25,8 @@ void StateDerivative(const Scenario& scenario, const StateVector& x, const std::
   for (int j = 0; j < layout.num_shadowers(); ++j) {
     const Shadower& s = scenario.shadowers[U(j)];
     const Vec2 p(x[layout.p(s.chases)], x[layout.p(s.chases) + 1]);
-    const Vec2 rates = ShadowerRates(s, x[layout.theta(j)], u[U(layout.shadower_robot(j))], p,
-                                     u[U(s.chases)]);
+    const Vec2 rates =
+        ShadowerRates(s, x[layout.theta(j)], u[U(layout.shadower_robot(j))], p, u[U(s.chases)]);
     (*dxdt)[layout.r(j)] = rates.x();
     (*dxdt)[layout.theta(j)] = rates.y();
   }

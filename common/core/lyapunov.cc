@@ -33,8 +33,8 @@ LyapunovFunction::LyapunovFunction(const Scenario& scenario) : scenario_(scenari
       for (int b = a + 1; b < M + N; ++b) {
         const int owner_a = robots_[U(a)].owner;
         const int owner_b = robots_[U(b)].owner;
-        if (owner_b == a) continue;                         // shadowee a, its shadower b
-        if (owner_a >= 0 && owner_a == owner_b) continue;   // two shadowers of one shadowee
+        if (owner_b == a) continue;                        // shadowee a, its shadower b
+        if (owner_a >= 0 && owner_a == owner_b) continue;  // two shadowers of one shadowee
         pairs_.push_back({a, b});
       }
     }

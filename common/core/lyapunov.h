@@ -101,8 +101,8 @@ class LyapunovFunction {
   std::vector<Pair> pairs_;
   std::vector<std::vector<int>> chasers_;
   TermSet all_terms_;
-  std::vector<TermSet> shares_;               ///< per robot
-  std::vector<std::vector<int>> required_;    ///< per robot
+  std::vector<TermSet> shares_;             ///< per robot
+  std::vector<std::vector<int>> required_;  ///< per robot
 };
 
 }  // namespace mocam::core

@@ -92,13 +92,13 @@ const InstantMeasures& RunMonitor::Add(double t, const std::vector<Vec2>& z, dou
     }
   }
   if (!s.obstacles.empty()) {
-    const double c = *std::min_element(last_.obstacle_clearance.begin(),
-                                       last_.obstacle_clearance.end());
+    const double c =
+        *std::min_element(last_.obstacle_clearance.begin(), last_.obstacle_clearance.end());
     out.min_obstacle_clearance = std::min(out.min_obstacle_clearance.value_or(kInf), c);
   }
   if (!L_.pairs().empty()) {
-    out.min_robot_clearance = std::min(out.min_robot_clearance.value_or(kInf),
-                                       last_.robot_clearance);
+    out.min_robot_clearance =
+        std::min(out.min_robot_clearance.value_or(kInf), last_.robot_clearance);
   }
   return last_;
 }

@@ -21,13 +21,15 @@ double CclDeviation(const Vec2& f, const Vec2& p, const Vec2& q);
 
 /// The instantaneous measures of one state.
 struct InstantMeasures {
-  std::vector<double> ccl_deviation;       ///< per shadower, m
-  std::vector<double> capture_distance;    ///< per shadower: |q_j − p_σ(j)|, m
-  std::vector<double> target_distance;     ///< per shadowee: |p_k − τ_k|, m
-  std::vector<double> obstacle_clearance;  ///< per robot: min_l |z − o_l| − ro_l − d, m (+∞ if none)
-  double robot_clearance = 0.0;  ///< min over avoiding pairs |z_A − z_B| − d_A − d_B, m (+∞ if none)
-  bool all_arrived = false;      ///< every shadowee inside its target disk
-  bool all_captured = false;     ///< every shadower within the capture radius of its shadowee
+  std::vector<double> ccl_deviation;     ///< per shadower, m
+  std::vector<double> capture_distance;  ///< per shadower: |q_j − p_σ(j)|, m
+  std::vector<double> target_distance;   ///< per shadowee: |p_k − τ_k|, m
+  std::vector<double>
+      obstacle_clearance;  ///< per robot: min_l |z − o_l| − ro_l − d, m (+∞ if none)
+  double robot_clearance =
+      0.0;  ///< min over avoiding pairs |z_A − z_B| − d_A − d_B, m (+∞ if none)
+  bool all_arrived = false;   ///< every shadowee inside its target disk
+  bool all_captured = false;  ///< every shadower within the capture radius of its shadowee
   bool converged() const { return all_arrived && all_captured; }
 };
 
@@ -39,17 +41,17 @@ struct RunSummary {
   bool converged = false;  ///< converged at t_end
   double t_end = 0.0;      ///< s
   double final_L = 0.0;
-  bool L_monotone = true;           ///< L never rose by more than the tolerance between instants
+  bool L_monotone = true;             ///< L never rose by more than the tolerance between instants
   double L_monotone_tolerance = 0.0;  ///< the tolerance used, absolute
   /// The largest change L(t_{n+1}) − L(t_n) between consecutive instants: negative when L
   /// decreased everywhere (then it is the smallest decrease).
   double max_L_increase = 0.0;
-  double max_ccl_deviation = 0.0;   ///< m, over all shadowers and instants
-  std::optional<double> min_obstacle_clearance;  ///< m; absent without obstacles
-  std::optional<double> min_robot_clearance;     ///< m; absent without avoiding pairs
+  double max_ccl_deviation = 0.0;                   ///< m, over all shadowers and instants
+  std::optional<double> min_obstacle_clearance;     ///< m; absent without obstacles
+  std::optional<double> min_robot_clearance;        ///< m; absent without avoiding pairs
   std::vector<std::optional<double>> arrival_time;  ///< per shadowee, s; absent if never
   std::vector<std::optional<double>> capture_time;  ///< per shadower, s; absent if never
-  std::size_t instants = 0;         ///< how many instants were measured
+  std::size_t instants = 0;                         ///< how many instants were measured
 };
 
 /// Accumulates RunSummary over the instants of a run, in time order.

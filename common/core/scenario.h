@@ -42,8 +42,8 @@ struct Shadowee {
   Vec2 target{0.0, 0.0};            ///< τ_k = (p1, p2), centre of the target disk, m
   double target_radius = 0.5;       ///< r_t, m; arrival is |p_k − τ_k| ≤ r_t
   Gains gains;
-  double safety_radius = 0.0;              ///< d ≥ 0, m; 0 is a point mass
-  std::optional<double> max_speed;         ///< |v| limit, m/s, applied by uniform scaling
+  double safety_radius = 0.0;       ///< d ≥ 0, m; 0 is a point mass
+  std::optional<double> max_speed;  ///< |v| limit, m/s, applied by uniform scaling
 };
 
 /// A predator robot constrained to the ray from its focal point (its camouflage constraint line).
@@ -73,11 +73,11 @@ enum class IntegratorKind {
 /// How the central simulator (and the lock-step distributed run) integrates (1).
 struct IntegrationOptions {
   IntegratorKind method = IntegratorKind::kRk4;
-  double step_s = 0.01;          ///< fixed step h (RK4), or the initial step (DOPRI5), s
-  double t_max_s = 200.0;        ///< the run ends at t_max at the latest, s
-  double record_interval_s = 0.1;  ///< spacing of recorded rows in trace.csv, s
-  double abs_tol = 1e-10;        ///< DOPRI5 absolute tolerance
-  double rel_tol = 1e-10;        ///< DOPRI5 relative tolerance
+  double step_s = 0.01;             ///< fixed step h (RK4), or the initial step (DOPRI5), s
+  double t_max_s = 200.0;           ///< the run ends at t_max at the latest, s
+  double record_interval_s = 0.1;   ///< spacing of recorded rows in trace.csv, s
+  double abs_tol = 1e-10;           ///< DOPRI5 absolute tolerance
+  double rel_tol = 1e-10;           ///< DOPRI5 relative tolerance
   bool stop_when_converged = true;  ///< end at the first instant every robot has arrived/captured
 };
 

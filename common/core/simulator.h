@@ -43,13 +43,13 @@ class ClosedLoopSystem {
 
 /// One recorded instant: what a row of trace.csv holds.
 struct TraceRow {
-  double t = 0.0;               ///< s
-  StateVector x;                ///< the state of (1)
-  std::vector<Vec2> position;   ///< z_i, m, world
-  std::vector<Vec2> velocity;   ///< world velocity of each robot, m/s (kinematics.h)
-  std::vector<Vec2> input;      ///< u_i of (6), m/s
-  double L = 0.0;               ///< L(x)
-  double L_dot = 0.0;           ///< L̇ = Σ w·u (= −Σ δ|u|² without speed limits)
+  double t = 0.0;              ///< s
+  StateVector x;               ///< the state of (1)
+  std::vector<Vec2> position;  ///< z_i, m, world
+  std::vector<Vec2> velocity;  ///< world velocity of each robot, m/s (kinematics.h)
+  std::vector<Vec2> input;     ///< u_i of (6), m/s
+  double L = 0.0;              ///< L(x)
+  double L_dot = 0.0;          ///< L̇ = Σ w·u (= −Σ δ|u|² without speed limits)
 };
 
 /// Fills a TraceRow at state x (one evaluation of the closed loop).
@@ -57,12 +57,12 @@ TraceRow MakeTraceRow(ClosedLoopSystem& system, const Scenario& scenario, double
                       const StateVector& x);
 
 struct SimulationResult {
-  std::vector<TraceRow> rows;  ///< at the record interval, plus the final instant
-  RunSummary summary;          ///< measured at every integration step
-  std::string stop_reason;     ///< "converged", "t_max", or why the run stopped early
-  bool left_domain = false;    ///< an evaluation fell outside D (a step too large)
-  std::size_t steps = 0;       ///< accepted integration steps
-  std::size_t evaluations = 0; ///< closed-loop evaluations
+  std::vector<TraceRow> rows;   ///< at the record interval, plus the final instant
+  RunSummary summary;           ///< measured at every integration step
+  std::string stop_reason;      ///< "converged", "t_max", or why the run stopped early
+  bool left_domain = false;     ///< an evaluation fell outside D (a step too large)
+  std::size_t steps = 0;        ///< accepted integration steps
+  std::size_t evaluations = 0;  ///< closed-loop evaluations
 };
 
 struct SimulationHooks {

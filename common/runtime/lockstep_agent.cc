@@ -98,8 +98,8 @@ RobotSample LockstepAgent::MakeSample(const Vec2& own_input) const {
   if (is_shadower_) {
     s.r = stage_point_.x();
     s.theta = stage_point_.y();
-    s.position = L_.scenario().shadowers[U(shadower_index_)].focal_point +
-                 s.r * core::UnitVector(s.theta);
+    s.position =
+        L_.scenario().shadowers[U(shadower_index_)].focal_point + s.r * core::UnitVector(s.theta);
   } else {
     s.position = stage_point_;
   }

@@ -88,9 +88,9 @@ class LockstepAgent {
   std::uint64_t step_ = 0;
   std::uint64_t num_steps_ = 0;
   int stage_ = 0;
-  Vec2 x_n_{0, 0};        ///< own committed state: p (shadowee) or (r, θ) (shadower)
+  Vec2 x_n_{0, 0};  ///< own committed state: p (shadowee) or (r, θ) (shadower)
   Vec2 stage_point_{0, 0};
-  Vec2 k_[4];             ///< own stage rates
+  Vec2 k_[4];                          ///< own stage rates
   std::optional<Vec2> pending_input_;  ///< shadower: own u at the current stage, awaiting u_σ
   RobotSample last_;
   std::deque<RobotSample> recent_;

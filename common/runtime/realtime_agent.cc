@@ -98,8 +98,8 @@ RealtimeAgent::Tick RealtimeAgent::Step(
       const double theta = x_[layout_.theta(shadower_index_)];
       // (1): ṙ = u_j · e(θ_j); the angle in the bearing form, at the end of the period.
       const double r_next = r + input.u.dot(core::UnitVector(theta)) * dt_s;
-      const Vec2 p_next = chased->sample.position +
-                          chased->sample.velocity * (chased->age_s * time_scale_ + dt_s);
+      const Vec2 p_next =
+          chased->sample.position + chased->sample.velocity * (chased->age_s * time_scale_ + dt_s);
       const Vec2 bearing = p_next - me.focal_point;
       const Vec2 q_next =
           me.focal_point + r_next * core::UnitVector(std::atan2(bearing.y(), bearing.x()));

@@ -38,9 +38,9 @@ class RealtimeAgent {
   const std::vector<int>& peers() const { return peers_; }
 
   struct Tick {
-    RobotSample sample;   ///< the state to publish after the period
-    bool holding = false; ///< the robot held still this period
-    std::string reason;   ///< why it held ("" when not)
+    RobotSample sample;    ///< the state to publish after the period
+    bool holding = false;  ///< the robot held still this period
+    std::string reason;    ///< why it held ("" when not)
   };
 
   /// One control period of `dt_s` seconds of scenario time starting at scenario time `t_s`:

@@ -14,9 +14,9 @@ namespace mocam::cli {
 /// Exit statuses shared by every sub-command.
 enum ExitStatus : int {
   kExitOk = 0,
-  kExitFailure = 1,    ///< the run itself failed (did not converge, a robot was lost, …)
-  kExitBadInput = 2,   ///< a bad command line or scenario file; nothing was run
-  kExitInternal = 3,   ///< a bug: an unexpected exception
+  kExitFailure = 1,   ///< the run itself failed (did not converge, a robot was lost, …)
+  kExitBadInput = 2,  ///< a bad command line or scenario file; nothing was run
+  kExitInternal = 3,  ///< a bug: an unexpected exception
 };
 
 /// Adds the sub-command's options to `app` and returns the function that runs it once parsed.

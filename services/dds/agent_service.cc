@@ -353,8 +353,8 @@ int RunAgent(const AgentOptions& options) {
   status.set_run_id(run->run.run_id);
   const int robot = RobotIndex(run->scenario, options.robot_id);
   if (robot < 0) {
-    const std::string why = "robot " + options.robot_id + " is not in scenario " +
-                            run->scenario.name;
+    const std::string why =
+        "robot " + options.robot_id + " is not in scenario " + run->scenario.name;
     status.Publish(msg::PROCESS_FAILED, why);
     Log("error: " + why);
     return 2;

@@ -85,9 +85,9 @@ std::function<int()> SetupRecorder(CLI::App& app) {
 const RegisterCommand kCoordinator{
     {"coordinator", "Publish a scenario, wait for every robot, run it and watch it (DDS)", 40,
      SetupCoordinator}};
-const RegisterCommand kAgent{
-    {"agent", "One robot as its own process: its share of controller (6) over DDS", 41,
-     SetupAgent}};
+const RegisterCommand kAgent{{"agent",
+                              "One robot as its own process: its share of controller (6) over DDS",
+                              41, SetupAgent}};
 const RegisterCommand kRecorder{
     {"recorder", "Record every robot's state into trace.csv, summary.json and figures (DDS)", 42,
      SetupRecorder}};

@@ -30,8 +30,8 @@ dds::RunSettings MakeRunSettings(const CoordinatorOptions& o, const core::Scenar
   run.run_id = (static_cast<std::uint64_t>(random()) << 32) | random() | 1u;
   // The scenario's run block, then the command line.
   const core::RunOptions& defaults = scenario.run;
-  run.mode = defaults.mode == core::RunMode::kRealtime ? dds::RunMode::kRealtime
-                                                      : dds::RunMode::kLockstep;
+  run.mode =
+      defaults.mode == core::RunMode::kRealtime ? dds::RunMode::kRealtime : dds::RunMode::kLockstep;
   if (o.mode) {
     if (*o.mode == "lockstep") {
       run.mode = dds::RunMode::kLockstep;
@@ -61,11 +61,10 @@ class Coordinator {
   Coordinator(const CoordinatorOptions& options, dds::ScenarioAndRun run)
       : options_(options),
         run_(std::move(run)),
-        participant_(MakeParticipant(options.dds, dds::ParticipantName(
-                                                      {dds::ProcessRole::kCoordinator, "", ""}))),
+        participant_(MakeParticipant(
+            options.dds, dds::ParticipantName({dds::ProcessRole::kCoordinator, "", ""}))),
         status_(participant_, dds::ProcessRole::kCoordinator, ""),
-        scenario_writer_(participant_, std::string(dds::kScenarioTopic),
-                         dds::ScenarioQos().writer),
+        scenario_writer_(participant_, std::string(dds::kScenarioTopic), dds::ScenarioQos().writer),
         control_writer_(participant_, std::string(dds::kRunControlTopic),
                         dds::RunControlQos().writer),
         control_readers_(participant_, &inbox_, false, false, /*status=*/true),
@@ -87,8 +86,8 @@ class Coordinator {
     scenario_writer_.Write(dds::ToMessage(run_.scenario, run_.run));
     status_.Publish(msg::PROCESS_RUNNING, "waiting for processes to be ready");
     Log("published scenario " + run_.scenario.name + " (run " + std::to_string(run_.run.run_id) +
-        ", " + dds::ToString(run_.run.mode) + "), waiting for " +
-        std::to_string(expected_.size()) + " processes");
+        ", " + dds::ToString(run_.run.mode) + "), waiting for " + std::to_string(expected_.size()) +
+        " processes");
     if (!WaitReady()) return 1;
     Command(msg::COMMAND_START, 0.0, 0, "");
     start_ = Clock::now();

@@ -20,11 +20,11 @@ struct CoordinatorOptions {
   std::string scenario_file;
   DdsCliOptions dds;
   // Unset: the scenario's `run` block (core::RunOptions) decides.
-  std::optional<std::string> mode;          ///< lockstep | realtime
-  std::optional<double> control_rate_hz;    ///< real time: each agent's control rate
-  std::optional<double> time_scale;         ///< real time: scenario seconds per wall second
-  std::optional<int> stale_timeout_ms;      ///< a robot silent this long is stale
-  bool expect_recorder = true;      ///< wait for the recorder's ready and its files
+  std::optional<std::string> mode;         ///< lockstep | realtime
+  std::optional<double> control_rate_hz;   ///< real time: each agent's control rate
+  std::optional<double> time_scale;        ///< real time: scenario seconds per wall second
+  std::optional<int> stale_timeout_ms;     ///< a robot silent this long is stale
+  bool expect_recorder = true;             ///< wait for the recorder's ready and its files
   std::chrono::seconds ready_timeout{60};  ///< give up when not everyone is ready by then
   std::chrono::seconds lost_timeout{30};   ///< stop the run when a robot stays silent this long
 };

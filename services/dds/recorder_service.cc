@@ -43,8 +43,8 @@ class Recorder {
         << core::ScenarioToYaml(scenario_);
     std::vector<int> all;
     for (int i = 0; i < scenario_.num_robots(); ++i) all.push_back(i);
-    readers_ = std::make_unique<StateReaders>(participant, scenario_, all,
-                                              StateQosForRun(run_.run), inbox_);
+    readers_ = std::make_unique<StateReaders>(participant, scenario_, all, StateQosForRun(run_.run),
+                                              inbox_);
   }
 
   int Run() {
@@ -53,9 +53,9 @@ class Recorder {
     std::optional<std::string> end;  // the coordinator's DONE/STOP reason
     bool stopped = false;
     const std::size_t stride = core::RecordStride(scenario_.integration);
-    const auto record_period = std::chrono::duration_cast<Clock::duration>(
-        std::chrono::duration<double>(scenario_.integration.record_interval_s /
-                                      run_.run.time_scale));
+    const auto record_period =
+        std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(
+            scenario_.integration.record_interval_s / run_.run.time_scale));
     Clock::time_point start{};
     Clock::time_point next_record{};
     Clock::time_point end_seen{};
@@ -177,9 +177,9 @@ class Recorder {
       Log("figures: not drawn, the trace has no rows");
       return;
     }
-    const io::FigureResult figures = io::DrawFigures(
-        options_.out_dir, scenario_,
-        io::ReadTraceCsv(io::RunFile(options_.out_dir, io::kTraceFileName)));
+    const io::FigureResult figures =
+        io::DrawFigures(options_.out_dir, scenario_,
+                        io::ReadTraceCsv(io::RunFile(options_.out_dir, io::kTraceFileName)));
     if (!figures.message.empty()) Log("figures: " + figures.message);
   }
 
@@ -204,8 +204,7 @@ int RunRecorder(const RecorderOptions& options) {
   std::error_code ec;
   std::filesystem::create_directories(options.out_dir, ec);
   if (ec || !std::filesystem::is_directory(options.out_dir)) {
-    Log("error: --out " + options.out_dir + ": cannot create the directory (" + ec.message() +
-        ")");
+    Log("error: --out " + options.out_dir + ": cannot create the directory (" + ec.message() + ")");
     return 2;
   }
   InstallStopSignals();

@@ -216,14 +216,11 @@ ControlReaders::ControlReaders(std::shared_ptr<dds::Participant> participant, In
     dds::Reader<msg::RunControl>::Callbacks c;
     c.on_sample = [inbox](const msg::RunControl& m, const dds::SampleMeta&) { inbox->Push(m); };
     control_reader = std::make_unique<dds::Reader<msg::RunControl>>(
-        participant, std::string(dds::kRunControlTopic), dds::RunControlQos().reader,
-        std::move(c));
+        participant, std::string(dds::kRunControlTopic), dds::RunControlQos().reader, std::move(c));
   }
   if (status) {
     dds::Reader<msg::ProcessStatus>::Callbacks c;
-    c.on_sample = [inbox](const msg::ProcessStatus& m, const dds::SampleMeta&) {
-      inbox->Push(m);
-    };
+    c.on_sample = [inbox](const msg::ProcessStatus& m, const dds::SampleMeta&) { inbox->Push(m); };
     status_reader = std::make_unique<dds::Reader<msg::ProcessStatus>>(
         participant, std::string(dds::kProcessStatusTopic), dds::ProcessStatusQos().reader,
         std::move(c));

@@ -108,8 +108,8 @@ struct WriterLost {
   std::string topic_robot_id;
 };
 
-using InboxEvent = std::variant<StateArrival, WriterLost, msg::RunControl, msg::Scenario,
-                                msg::ProcessStatus>;
+using InboxEvent =
+    std::variant<StateArrival, WriterLost, msg::RunControl, msg::Scenario, msg::ProcessStatus>;
 
 /// Thread-safe queue of events from Fast DDS listener threads to the service thread.
 class Inbox {

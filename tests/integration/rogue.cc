@@ -32,11 +32,16 @@ int RogueMain(int argc, char** argv) {
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string key = argv[i];
     const std::string value = argv[i + 1];
-    if (key == "--target") target = value;
-    else if (key == "--impersonate") other = value;
-    else if (key == "--seconds") seconds = std::atof(value.c_str());
-    else if (key == "--rate") rate_hz = std::atof(value.c_str());
-    else if (key == "--domain") dds_options.domain = std::atoi(value.c_str());
+    if (key == "--target")
+      target = value;
+    else if (key == "--impersonate")
+      other = value;
+    else if (key == "--seconds")
+      seconds = std::atof(value.c_str());
+    else if (key == "--rate")
+      rate_hz = std::atof(value.c_str());
+    else if (key == "--domain")
+      dds_options.domain = std::atoi(value.c_str());
   }
   if (target.empty() || other.empty() || target == other) {
     std::fprintf(stderr, "usage: mocam_rogue --target ROBOT --impersonate OTHER [--seconds S]\n");
@@ -49,8 +54,8 @@ int RogueMain(int argc, char** argv) {
   services::Inbox inbox;
   services::ControlReaders control(as_other, &inbox, true, true, false);
   std::vector<services::InboxEvent> pending;
-  const auto run = services::WaitForScenario(&inbox, Clock::now() + std::chrono::seconds(60),
-                                             &pending);
+  const auto run =
+      services::WaitForScenario(&inbox, Clock::now() + std::chrono::seconds(60), &pending);
   if (!run) {
     std::fprintf(stderr, "rogue: no scenario\n");
     return 1;
@@ -94,14 +99,14 @@ int RogueMain(int argc, char** argv) {
 
   dds::RobotStateSample base;
   base.robot_id = target;
-  base.role = robot < run->scenario.num_shadowees() ? dds::RobotRole::kShadowee
-                                                    : dds::RobotRole::kShadower;
+  base.role =
+      robot < run->scenario.num_shadowees() ? dds::RobotRole::kShadowee : dds::RobotRole::kShadower;
   base.run_id = run->run.run_id;
   base.incarnation = dds::RandomIncarnation();
   base.stage = 0;
   base.position = {1.0, 2.0};
   base.r = 1.0;
-  const char* kinds[] = {"non_finite", "wrong_run",          "wrong_role",
+  const char* kinds[] = {"non_finite",   "wrong_run",           "wrong_role",
                          "wrong_sender", "foreign_incarnation", "unknown_robot"};
   constexpr int kKinds = 6;
   std::uint64_t sent[kKinds] = {0, 0, 0, 0, 0, 0};
@@ -116,20 +121,26 @@ int RogueMain(int argc, char** argv) {
     s.step = n;
     const int kind = static_cast<int>(n % kKinds);
     switch (kind) {
-      case 0: s.position.x() = std::numeric_limits<double>::quiet_NaN(); break;
-      case 1: s.run_id = base.run_id ^ 0x5a5a; break;
+      case 0:
+        s.position.x() = std::numeric_limits<double>::quiet_NaN();
+        break;
+      case 1:
+        s.run_id = base.run_id ^ 0x5a5a;
+        break;
       case 2:
         s.role = s.role == dds::RobotRole::kShadowee ? dds::RobotRole::kShadower
                                                      : dds::RobotRole::kShadowee;
         break;
-      case 5: s.robot_id = "ghost"; break;  // lock-step's one-instance limit may refuse it at DDS
-      default: break;
+      case 5:
+        s.robot_id = "ghost";
+        break;  // lock-step's one-instance limit may refuse it at DDS
+      default:
+        break;
     }
     const bool ok = (kind == 4 ? from_twin : from_other).Write(dds::ToMessage(s));
     if (ok) ++sent[kind];
     std::vector<services::InboxEvent> events;
-    inbox.WaitAndDrain(Clock::now() + std::chrono::duration_cast<Clock::duration>(period),
-                       &events);
+    inbox.WaitAndDrain(Clock::now() + std::chrono::duration_cast<Clock::duration>(period), &events);
     for (const auto& e : events) {
       if (const auto c = services::ControlOf(e, run->run.run_id)) {
         over = c->command() == msg::COMMAND_DONE || c->command() == msg::COMMAND_STOP;
@@ -137,7 +148,8 @@ int RogueMain(int argc, char** argv) {
     }
   }
   std::printf("rogue sent:");
-  for (int k = 0; k < kKinds; ++k) std::printf(" %s=%llu", kinds[k], static_cast<unsigned long long>(sent[k]));
+  for (int k = 0; k < kKinds; ++k)
+    std::printf(" %s=%llu", kinds[k], static_cast<unsigned long long>(sent[k]));
   std::printf("\n");
   return 0;
 }

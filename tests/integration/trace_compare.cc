@@ -34,7 +34,8 @@ int main(int argc, char** argv) {
     std::string worst_column;
     for (std::size_t c = 0; c < a.num_columns(); ++c) {
       const std::string& name = a.header()[c];
-      const std::string kind = name.substr(name.find('.') == std::string::npos ? 0 : name.find('.') + 1);
+      const std::string kind =
+          name.substr(name.find('.') == std::string::npos ? 0 : name.find('.') + 1);
       for (std::size_t r = 0; r < a.num_rows(); ++r) {
         const double x = a.Column(c)[r];
         const double y = b.Column(c)[r];

@@ -40,7 +40,8 @@ std::vector<std::vector<RobotSample>> RunOverBus(const Scenario& scenario) {
       while (auto next = agent->TryAdvance()) bus.push_back(*next);
     }
   }
-  for (auto& agent : agents) EXPECT_TRUE(agent->finished()) << "waiting for " << agent->waiting_for();
+  for (auto& agent : agents)
+    EXPECT_TRUE(agent->finished()) << "waiting for " << agent->waiting_for();
   return committed;
 }
 

@@ -30,11 +30,13 @@ struct Team {
   void Period(double t, double dt) {
     std::vector<RobotSample> next;
     for (auto& agent : agents) {
-      next.push_back(agent->Step(
-          [&](int peer) -> std::optional<PeerState> {
-            return PeerState{published[static_cast<std::size_t>(peer)], dt};
-          },
-          t, dt).sample);
+      next.push_back(agent
+                         ->Step(
+                             [&](int peer) -> std::optional<PeerState> {
+                               return PeerState{published[static_cast<std::size_t>(peer)], dt};
+                             },
+                             t, dt)
+                         .sample);
     }
     published = next;
   }
