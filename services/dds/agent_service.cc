@@ -1,5 +1,6 @@
 #include "services/dds/agent_service.h"
 
+#include <deque>
 #include <map>
 #include <sstream>
 
@@ -53,10 +54,10 @@ class Agent {
       }
       const int robot = RobotIndex(scenario_, wire.robot_id);
       const runtime::RobotSample sample = FromWire(wire, robot);
+      // The last few keys received per peer, for the holding diagnostic (cheap: no strings).
       auto& recent = recent_keys_[robot];
-      recent.push_back(std::to_string(sample.step) + "." + std::to_string(sample.stage) + "#" +
-                       std::to_string(wire.sequence_number));
-      if (recent.size() > 8) recent.erase(recent.begin());
+      recent.push_back({sample.step, sample.stage, wire.sequence_number});
+      if (recent.size() > 8) recent.pop_front();
       if (lockstep_ && lockstep_agent_) lockstep_agent_->Receive(sample);
       if (lockstep_ && !lockstep_agent_) early_.push_back(sample);
       latest_[robot] = {sample, a->meta.received};
@@ -168,7 +169,9 @@ class Agent {
             << run_.run.stale_timeout.count() << " ms (holding its samples "
             << (peer >= 0 ? lockstep_agent_->HeldKeys(peer) : "") << "; last received:";
         if (peer >= 0) {
-          for (const std::string& k : recent_keys_[peer]) why << " " << k;
+          for (const ReceivedKey& k : recent_keys_[peer]) {
+            why << " " << k.step << "." << k.stage << "#" << k.sequence;
+          }
         }
         why << ")";
         Log("holding: " + why.str());
@@ -316,7 +319,12 @@ class Agent {
   std::unique_ptr<runtime::LockstepAgent> lockstep_agent_;
   std::vector<runtime::RobotSample> early_;
   std::map<int, Latest> latest_;
-  std::map<int, std::vector<std::string>> recent_keys_;
+  struct ReceivedKey {
+    std::uint64_t step;
+    int stage;
+    std::uint64_t sequence;
+  };
+  std::map<int, std::deque<ReceivedKey>> recent_keys_;
   bool started_ = false;
   int exit_status_ = 1;
   std::uint64_t failed_writes_ = 0;
