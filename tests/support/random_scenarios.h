@@ -412,4 +412,19 @@ inline std::vector<StateSample> MultiRobotSamples(std::uint64_t seed, int scenar
   return out;
 }
 
+/// The paper's two scenarios followed by `count` random multi-robot scenarios (1–3 shadowees,
+/// 1–5 shadowers, 0–3 obstacles), for properties checked at the equilibrium.
+inline std::vector<core::Scenario> PaperAndRandomScenarios(std::uint64_t seed, int count) {
+  Random rng(seed);
+  std::vector<core::Scenario> scenarios{PaperScenario1(), PaperScenario2()};
+  for (int n = 0; n < count; ++n) {
+    RandomScenarioOptions o;
+    o.num_shadowees = rng.Int(1, 3);
+    o.num_shadowers = rng.Int(1, 5);
+    o.num_obstacles = rng.Int(0, 3);
+    scenarios.push_back(RandomScenario(rng, o));
+  }
+  return scenarios;
+}
+
 }  // namespace mocam::testing

@@ -286,15 +286,7 @@ TEST(ControllerTest, InputMatchesFiniteDifferenceLaw) {
 }
 
 TEST(ControllerTest, ZeroInputAtEquilibrium) {
-  Random rng(105);
-  std::vector<Scenario> scenarios{testing::PaperScenario1(), testing::PaperScenario2()};
-  for (int n = 0; n < 50; ++n) {
-    RandomScenarioOptions o;
-    o.num_shadowees = rng.Int(1, 3);
-    o.num_shadowers = rng.Int(1, 5);
-    o.num_obstacles = rng.Int(0, 3);
-    scenarios.push_back(RandomScenario(rng, o));
-  }
+  const std::vector<Scenario> scenarios = testing::PaperAndRandomScenarios(105, 50);
   for (const Scenario& s : scenarios) {
     const LyapunovFunction L(s);
     ControllerWorkspace ws(L.num_robots());

@@ -173,15 +173,7 @@ TEST(LyapunovTest, NonNegativeInDomain) {
 }
 
 TEST(LyapunovTest, ZeroAtEquilibrium) {
-  Random rng(13);
-  std::vector<Scenario> scenarios{testing::PaperScenario1(), testing::PaperScenario2()};
-  for (int n = 0; n < 50; ++n) {
-    RandomScenarioOptions o;
-    o.num_shadowees = rng.Int(1, 3);
-    o.num_shadowers = rng.Int(1, 5);
-    o.num_obstacles = rng.Int(0, 3);
-    scenarios.push_back(RandomScenario(rng, o));
-  }
+  const std::vector<Scenario> scenarios = testing::PaperAndRandomScenarios(13, 50);
   for (const Scenario& s : scenarios) {
     const LyapunovFunction L(s);
     const StateVector xe = testing::EquilibriumState(s);
