@@ -34,6 +34,19 @@ std::optional<StepAssembler::Step> StepAssembler::Next() {
   return step;
 }
 
+std::optional<StepAssembler::Step> StepAssembler::NextSkippingGaps(std::uint64_t* skipped) {
+  *skipped = 0;
+  if (auto step = Next()) return step;
+  for (const auto& [n, robots] : steps_) {
+    if (static_cast<int>(robots.size()) < layout_.num_robots()) continue;
+    *skipped = n - next_;
+    steps_.erase(steps_.begin(), steps_.find(n));
+    next_ = n;
+    return Next();
+  }
+  return std::nullopt;
+}
+
 std::vector<int> StepAssembler::MissingRobots() const {
   std::vector<int> missing;
   const auto it = steps_.find(next_);

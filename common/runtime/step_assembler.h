@@ -31,6 +31,11 @@ class StepAssembler {
   /// The next step, in order, once every robot's committed state of it has arrived.
   std::optional<Step> Next();
 
+  /// As Next(), but when the next step is incomplete and a later one is complete, drops the
+  /// incomplete ones and returns the later: for a watcher that needs the run's progress, not
+  /// every step (the coordinator). Returns the number of steps skipped in `skipped`.
+  std::optional<Step> NextSkippingGaps(std::uint64_t* skipped);
+
   /// The next step not yet complete, and the robots still missing from it.
   std::uint64_t pending_step() const { return next_; }
   std::vector<int> MissingRobots() const;

@@ -171,7 +171,11 @@ class Coordinator {
       std::uint64_t step = 0;
       bool end = false;
       if (observer_.lockstep()) {
-        while (auto s = observer_.NextStep()) {
+        std::uint64_t skipped = 0;
+        // The coordinator watches progress; a step it lacks a sample of (the recorder, which
+        // needs every step, reports such a loss) must not keep it from seeing the end.
+        while (auto s = observer_.NextStepSkippingGaps(&skipped)) {
+          if (skipped > 0) Log("skipped " + std::to_string(skipped) + " incomplete step(s)");
           core::RobotPositions(run_.scenario, s->x, &z);
           const core::InstantMeasures& m = monitor.Add(s->t_s, z, observer_.L().Value(z));
           t = s->t_s;

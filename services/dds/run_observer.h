@@ -26,6 +26,10 @@ class RunObserver {
 
   /// Lock-step: the next whole committed step x_n, if every robot's has arrived.
   std::optional<runtime::StepAssembler::Step> NextStep() { return steps_.Next(); }
+  /// Lock-step, for watching progress only: skips steps a sample of which never arrived.
+  std::optional<runtime::StepAssembler::Step> NextStepSkippingGaps(std::uint64_t* skipped) {
+    return steps_.NextSkippingGaps(skipped);
+  }
   const runtime::StepAssembler& steps() const { return steps_; }
 
   /// Real time: the state of (1) from the latest admitted sample of every robot, or nullopt

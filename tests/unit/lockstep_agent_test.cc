@@ -163,6 +163,21 @@ TEST(StepAssemblerTest, HandsOutWholeStepsInOrder) {
   EXPECT_EQ(step0->x, (core::StateVector{25.0, 0.0, 10.0, 0.0}));
   EXPECT_FALSE(steps.Next().has_value());
   EXPECT_EQ(steps.pending_step(), 1u);
+
+  // Step 1 lacks the hunter, step 2 is whole: a watcher may skip to step 2.
+  RobotSample prey2 = prey;
+  prey2.step = 2;
+  RobotSample hunter2 = hunter;
+  hunter2.step = 2;
+  steps.Add(prey2);
+  steps.Add(hunter2);
+  EXPECT_FALSE(steps.Next().has_value());
+  std::uint64_t skipped = 0;
+  const auto step2 = steps.NextSkippingGaps(&skipped);
+  ASSERT_TRUE(step2.has_value());
+  EXPECT_EQ(step2->n, 2u);
+  EXPECT_EQ(skipped, 1u);
+  EXPECT_EQ(steps.pending_step(), 3u);
 }
 
 }  // namespace
