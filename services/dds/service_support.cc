@@ -233,14 +233,14 @@ dds::TopicQos StateQosForRun(const dds::RunSettings& run) {
   dds::TopicQos qos = dds::RobotStateQos(options);
   if (run.mode == dds::RunMode::kLockstep) {
     // Every stage sample must reach every reader, the recorder and the coordinator included,
-    // which do not pace the agents. Keep last, deep (2048 steps of 4 stages), transient local:
+    // which do not pace the agents. Keep last, deep (256 steps of 4 stages), transient local:
     // a reader matched a moment late still gets the first samples. Not keep-all: a transient-
     // local keep-all writer keeps even acknowledged samples for late joiners, so its history
     // only grows, every heartbeat walks it, and once a bound is reached writes time out and
     // samples are dropped for lagging readers (seen: stalled and hung 3- and 5-agent runs).
-    // A sample is lost here only to a reader 2048 steps behind its writer (1024 was too few:
-    // on 2 loaded cores the recorder lost samples in some runs).
-    constexpr std::int32_t kDepth = 8192;
+    // Deeper (8192) did not stop the occasional loss to a loaded recorder (docs/DDS.md, Known
+    // limits) and made teardown slow: every retained sample is released at deletion.
+    constexpr std::int32_t kDepth = 1024;
     for (auto* history : {&qos.writer.history(), &qos.reader.history()}) {
       history->kind = eprosima::fastdds::dds::KEEP_LAST_HISTORY_QOS;
       history->depth = kDepth;
