@@ -27,7 +27,8 @@ if [[ -n ${LATE_AGENT:-} ]]; then
   start "agent_$LATE_AGENT" "$MOCAM" agent --id "$LATE_AGENT"
 fi
 if [[ -n ${ROGUE_TARGET:-} ]]; then
-  start rogue "$MOCAM_ROGUE" --target "$ROGUE_TARGET" --impersonate "$ROGUE_AS" --seconds 120
+  start rogue "$MOCAM_ROGUE" --target "$ROGUE_TARGET" --impersonate "$ROGUE_AS" --seconds 120 \
+    --rate 100  # thousands of bad samples per run, without starving 2 cores
 fi
 
 wait_for coordinator 300
