@@ -80,6 +80,7 @@ msg::Scenario ToMessage(const core::Scenario& scenario, const RunSettings& run) 
   }
   m.stale_timeout_ms(static_cast<std::uint32_t>(run.stale_timeout.count()));
   m.start_unix_ns(run.start_unix_ns);
+  m.recorded(run.recorded);
 
   m.version(scenario.version);
   m.name(scenario.name);
@@ -170,6 +171,7 @@ ScenarioAndRun FromMessage(const msg::Scenario& m) {
   run.time_scale = m.time_scale();
   run.stale_timeout = std::chrono::milliseconds(m.stale_timeout_ms());
   run.start_unix_ns = m.start_unix_ns();
+  run.recorded = m.recorded();
 
   core::Scenario& s = out.scenario;
   s.version = m.version();

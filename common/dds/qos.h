@@ -37,8 +37,8 @@ struct StateQosOptions {
   std::chrono::milliseconds deadline{500};
   /// Automatic liveliness lease: a killed robot process is noticed within about this long.
   std::chrono::milliseconds liveliness_lease{500};
-  /// Keep-last depth on both sides; lock-step publishes 5 samples per step (4 RK4 stages and
-  /// the committed state) and a robot runs at most one step ahead of a peer, so 32 leaves slack.
+  /// Keep-last depth on both sides (real time: the latest state matters; the lock-step runs
+  /// of the services override history and limits, services::StateQosForRun).
   std::int32_t depth = 32;
 };
 

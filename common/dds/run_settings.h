@@ -31,11 +31,15 @@ struct RunSettings {
   /// A peer state older than this (wall clock) is absent input; also the state topic deadline.
   std::chrono::milliseconds stale_timeout{500};
   std::int64_t start_unix_ns = 0;  ///< wall clock of t = 0, ns since the Unix epoch
+  /// A recorder takes part in the run. Lock-step agents then compute no step more than
+  /// kRecorderWindowSteps beyond the last step the recorder reports recorded, so that no
+  /// state sample leaves a writer's history before the recorder has it (docs/DDS.md).
+  bool recorded = false;
 
   bool operator==(const RunSettings& o) const {
     return run_id == o.run_id && mode == o.mode && control_rate_hz == o.control_rate_hz &&
            time_scale == o.time_scale && stale_timeout == o.stale_timeout &&
-           start_unix_ns == o.start_unix_ns;
+           start_unix_ns == o.start_unix_ns && recorded == o.recorded;
   }
 };
 

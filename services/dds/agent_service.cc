@@ -9,6 +9,7 @@
 #include "common/dds/topics.h"
 #include "common/runtime/lockstep_agent.h"
 #include "common/runtime/realtime_agent.h"
+#include "common/runtime/recorder_window.h"
 
 namespace mocam::services {
 namespace {
@@ -36,7 +37,9 @@ class Agent {
         status_(status),
         inbox_(inbox),
         writer_(participant, scenario_, robot, run_.run.run_id, qos_, lockstep_),
-        filter_(scenario_, {run_.run.run_id, run_.run.stale_timeout, {}}) {
+        filter_(scenario_, {run_.run.run_id, run_.run.stale_timeout, {}}),
+        window_(lockstep_ && run_.run.recorded),
+        recorder_name_(dds::ParticipantName({dds::ProcessRole::kRecorder, "", ""})) {
     for (int i : L_.RequiredRobots(robot)) {
       if (i != robot) peers_.push_back(i);
     }
@@ -66,6 +69,14 @@ class Agent {
     if (auto* lost = std::get_if<WriterLost>(&event)) {
       filter_.OnWriterLost(lost->writer);
       Log("lost the state writer of " + lost->topic_robot_id + " (liveliness)");
+      return true;
+    }
+    if (auto* status = std::get_if<msg::ProcessStatus>(&event)) {
+      OnStatus(*status);
+      return true;
+    }
+    if (auto* gone = std::get_if<ProcessLost>(&event)) {
+      if (gone->process_name == recorder_name_) RecorderGone("its process is gone");
       return true;
     }
     if (const auto control = ControlOf(event, run_.run.run_id)) {
@@ -116,7 +127,7 @@ class Agent {
 
   int RunLockstep() {
     lockstep_agent_ = std::make_unique<runtime::LockstepAgent>(L_, robot_);
-    bool unsent = !Publish(lockstep_agent_->Start());
+    bool unsent = !PublishStep(lockstep_agent_->Start());
     for (const runtime::RobotSample& s : early_) lockstep_agent_->Receive(s);
     early_.clear();
     status_->Publish(msg::PROCESS_RUNNING);
@@ -128,10 +139,15 @@ class Agent {
     while (!StopRequested()) {
       if (!HandleAll(&events)) return exit_status_;
       bool advanced = false;
-      while (auto next = lockstep_agent_->TryAdvance()) {
-        unsent = !Publish(*next) || unsent;
+      // The recorder's window: no step beyond what it can still receive (RecorderWindow).
+      while (window_.Allows(lockstep_agent_->step() + 1)) {
+        const auto next = lockstep_agent_->TryAdvance();
+        if (!next) break;
+        unsent = !PublishStep(*next) || unsent;
         advanced = true;
       }
+      const bool at_window_edge =
+          !lockstep_agent_->finished() && !window_.Allows(lockstep_agent_->step() + 1);
       if (unsent) unsent = !RepublishRecent();
       const Clock::time_point now = Clock::now();
       if (advanced) {
@@ -151,6 +167,13 @@ class Agent {
         // it (seen under load on 2 cores; the stall would be permanent). Send the last step's
         // samples again; receivers store by (step, stage), so repeats are harmless.
         unsent = !RepublishRecent();
+        // Held back by the recorder's window: the recorder may lack a sample of ours that the
+        // transport lost; send the first step it lacks again as well.
+        if (at_window_edge) {
+          for (const runtime::RobotSample& s : window_.FirstMissingStep()) {
+            unsent = !Publish(s) || unsent;
+          }
+        }
         republished = now;
         ++republications;
         if (republications == 1 || republications % 100 == 0) {
@@ -162,18 +185,25 @@ class Agent {
       if (!advanced && !lockstep_agent_->finished() && !holding &&
           now - progressed > run_.run.stale_timeout) {
         holding = true;
-        const int peer = lockstep_agent_->waiting_for();
         std::ostringstream why;
-        why << "waiting for " << (peer >= 0 ? RobotIds(scenario_)[U(peer)] : "?") << " at step "
-            << lockstep_agent_->step() << " stage " << lockstep_agent_->stage() << " for more than "
-            << run_.run.stale_timeout.count() << " ms (holding its samples "
-            << (peer >= 0 ? lockstep_agent_->HeldKeys(peer) : "") << "; last received:";
-        if (peer >= 0) {
-          for (const ReceivedKey& k : recent_keys_[peer]) {
-            why << " " << k.step << "." << k.stage << "#" << k.sequence;
+        if (at_window_edge) {
+          why << "waiting for the recorder: at step " << lockstep_agent_->step()
+              << ", it lacks step " << window_.first_missing() << " (window "
+              << runtime::RecorderWindow::kDefaultWindowSteps << " steps) for more than "
+              << run_.run.stale_timeout.count() << " ms";
+        } else {
+          const int peer = lockstep_agent_->waiting_for();
+          why << "waiting for " << (peer >= 0 ? RobotIds(scenario_)[U(peer)] : "?") << " at step "
+              << lockstep_agent_->step() << " stage " << lockstep_agent_->stage()
+              << " for more than " << run_.run.stale_timeout.count() << " ms (holding its samples "
+              << (peer >= 0 ? lockstep_agent_->HeldKeys(peer) : "") << "; last received:";
+          if (peer >= 0) {
+            for (const ReceivedKey& k : recent_keys_[peer]) {
+              why << " " << k.step << "." << k.stage << "#" << k.sequence;
+            }
           }
+          why << ")";
         }
-        why << ")";
         Log("holding: " + why.str());
         status_->Publish(msg::PROCESS_HOLDING, why.str(), lockstep_agent_->step(),
                          filter_.rejected());
@@ -276,6 +306,31 @@ class Agent {
     return false;
   }
 
+  /// Lock-step: publishes a newly computed sample and keeps it until the recorder has it.
+  bool PublishStep(const runtime::RobotSample& sample) {
+    window_.Keep(sample);
+    return Publish(sample);
+  }
+
+  /// The recorder's status: its progress moves the window; its end releases it.
+  void OnStatus(const msg::ProcessStatus& status) {
+    if (!window_.active() || status.run_id() != run_.run.run_id ||
+        status.process_name().to_string() != recorder_name_) {
+      return;
+    }
+    if (status.state() == msg::PROCESS_RUNNING) window_.OnRecorded(status.step());
+    if (status.state() == msg::PROCESS_DONE) RecorderGone("it is done");
+    if (status.state() == msg::PROCESS_FAILED) RecorderGone("it failed");
+  }
+
+  void RecorderGone(const std::string& why) {
+    if (!window_.active()) return;
+    window_.OnRecorderGone();
+    if (lockstep_agent_ == nullptr || !lockstep_agent_->finished()) {
+      Log("the recorder left (" + why + "): no longer paced by it");
+    }
+  }
+
   /// Lock-step: publishes the last step's samples again; false if a write failed.
   bool RepublishRecent() {
     bool ok = true;
@@ -317,6 +372,8 @@ class Agent {
   std::vector<int> peers_;
   std::unique_ptr<StateReaders> readers_;
   std::unique_ptr<runtime::LockstepAgent> lockstep_agent_;
+  runtime::RecorderWindow window_;
+  const std::string recorder_name_;
   std::vector<runtime::RobotSample> early_;
   std::map<int, Latest> latest_;
   struct ReceivedKey {
@@ -342,8 +399,9 @@ int RunAgent(const AgentOptions& options) {
   auto participant = MakeParticipant(options.dds, dds::AgentParticipantName(options.robot_id));
   Inbox inbox;
   StatusWriter status(participant, dds::ProcessRole::kAgent, options.robot_id);
+  // Status: a lock-step agent follows the recorder's progress (RecorderWindow).
   ControlReaders control(participant, &inbox, /*scenario=*/true, /*control=*/true,
-                         /*status=*/false);
+                         /*status=*/true);
   status.Publish(msg::PROCESS_JOINED, "waiting for the scenario");
   Log("joined domain " + std::to_string(participant->domain_id()) + " (" +
       std::string(dds::ToString(participant->profile())) + " profile); waiting for the scenario");

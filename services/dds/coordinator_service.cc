@@ -45,6 +45,7 @@ dds::RunSettings MakeRunSettings(const CoordinatorOptions& o, const core::Scenar
   run.time_scale = o.time_scale.value_or(defaults.time_scale);
   run.stale_timeout = milliseconds(o.stale_timeout_ms.value_or(defaults.stale_timeout_ms));
   run.start_unix_ns = NowUnixNs();
+  run.recorded = o.expect_recorder;
   const std::vector<std::string> errors = dds::ValidateRunSettings(run);
   if (!errors.empty()) throw core::ScenarioError({}, "run settings", "", errors.front());
   if (run.mode == dds::RunMode::kLockstep &&

@@ -96,8 +96,10 @@ class Recorder {
           const auto step = observer_.NextStep();
           if (!step) break;
           RecordStep(step->n, step->t_s, step->x, stride);
+          recorded_ = step->n;
           end_seen = Clock::now();  // progress: keep waiting for the rest
         }
+        ReportProgress();
         // The coordinator ends on the same step as this recorder; after its DONE keep recording
         // while steps still arrive, and give up only when none has for a while.
         if (end && !finished_ && Clock::now() - end_seen > std::chrono::seconds(10)) {
@@ -134,6 +136,22 @@ class Recorder {
   }
 
  private:
+  /// Lock-step: tells the agents which steps are recorded (they stay within
+  /// runtime::RecorderWindow of it). Every kReportEverySteps steps, and sooner when progress
+  /// is slow (an agent waiting at the window's edge is then released within kReportAfter).
+  void ReportProgress() {
+    static constexpr std::uint64_t kReportEverySteps = 16;
+    static constexpr milliseconds kReportAfter{20};
+    if (!recorded_ || (reported_ && *recorded_ <= *reported_)) return;
+    const Clock::time_point now = Clock::now();
+    if (reported_ && *recorded_ < *reported_ + kReportEverySteps && now - reported_at_ < kReportAfter) {
+      return;
+    }
+    status_->Publish(msg::PROCESS_RUNNING, "", *recorded_, observer_.filter().rejected());
+    reported_ = recorded_;
+    reported_at_ = now;
+  }
+
   /// Lock-step: measure every committed step, as core::Simulate does, and keep a row every
   /// `stride` steps and at the end.
   void RecordStep(std::uint64_t n, double t, const core::StateVector& x, std::size_t stride) {
@@ -196,6 +214,9 @@ class Recorder {
   std::optional<double> last_row_t_;
   bool finished_ = false;
   std::string stop_reason_;
+  std::optional<std::uint64_t> recorded_;  // last step recorded (lock-step)
+  std::optional<std::uint64_t> reported_;  // last step reported to the agents
+  Clock::time_point reported_at_{};
 };
 
 }  // namespace

@@ -177,9 +177,17 @@ StateReaders::StateReaders(std::shared_ptr<dds::Participant> participant,
       inbox->Push(StateArrival{data, meta, id});
     };
     // A killed process shows as lost liveliness, a clean exit as unmatched: both lose the writer.
+    // Counted over every writer of the topic, bad ones included (a flood overruns its own
+    // writer's history); logged at 1, 10, 100 and every 1000 so a flood cannot flood the log.
     callbacks.on_sample_lost = [id](const eprosima::fastdds::dds::SampleLostStatus& s) {
-      Log("DDS lost " + std::to_string(s.total_count_change) + " sample(s) on the state topic of " +
-          id);
+      const auto before = static_cast<std::int64_t>(s.total_count - s.total_count_change);
+      const auto now = static_cast<std::int64_t>(s.total_count);
+      const bool crossed = (before < 1 && now >= 1) || (before < 10 && now >= 10) ||
+                           (before < 100 && now >= 100) || (before / 1000 < now / 1000);
+      if (crossed) {
+        Log("DDS reports " + std::to_string(now) + " sample(s) lost in all on the state topic of " +
+            id);
+      }
     };
     callbacks.on_writer_lost = [inbox, id](const dds::Guid& writer) {
       inbox->Push(WriterLost{writer, id});
@@ -220,7 +228,33 @@ ControlReaders::ControlReaders(std::shared_ptr<dds::Participant> participant, In
   }
   if (status) {
     dds::Reader<msg::ProcessStatus>::Callbacks c;
-    c.on_sample = [inbox](const msg::ProcessStatus& m, const dds::SampleMeta&) { inbox->Push(m); };
+    c.on_sample = [this, inbox](const msg::ProcessStatus& m, const dds::SampleMeta& meta) {
+      const std::string name = m.process_name().to_string();
+      if (meta.sender != name) {
+        const std::uint64_t n = ++impostor_statuses_;
+        if (n == 1 || n % 1000 == 0) {
+          Log("rejected " + std::to_string(n) + " process status sample(s): published by " +
+              meta.sender.value_or("an undiscovered participant") + " for " + name);
+        }
+        return;
+      }
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        status_writers_[meta.writer] = name;
+      }
+      inbox->Push(m);
+    };
+    c.on_writer_lost = [this, inbox](const dds::Guid& writer) {
+      std::string name;
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        const auto it = status_writers_.find(writer);
+        if (it == status_writers_.end()) return;  // lost twice, or never spoke
+        name = it->second;
+        status_writers_.erase(it);
+      }
+      inbox->Push(ProcessLost{name});
+    };
     status_reader = std::make_unique<dds::Reader<msg::ProcessStatus>>(
         participant, std::string(dds::kProcessStatusTopic), dds::ProcessStatusQos().reader,
         std::move(c));
@@ -232,19 +266,22 @@ dds::TopicQos StateQosForRun(const dds::RunSettings& run) {
   options.deadline = run.stale_timeout;
   dds::TopicQos qos = dds::RobotStateQos(options);
   if (run.mode == dds::RunMode::kLockstep) {
-    // Every stage sample must reach every reader, the recorder and the coordinator included,
-    // which do not pace the agents. Keep last, deep (256 steps of 4 stages), transient local:
-    // a reader matched a moment late still gets the first samples. Not keep-all: a transient-
-    // local keep-all writer keeps even acknowledged samples for late joiners, so its history
-    // only grows, every heartbeat walks it, and once a bound is reached writes time out and
-    // samples are dropped for lagging readers (seen: stalled and hung 3- and 5-agent runs).
-    // Deeper (8192) did not stop the occasional loss to a loaded recorder (docs/DDS.md, Known
-    // limits) and made teardown slow: every retained sample is released at deletion.
+    // Every stage sample must reach every reader, the recorder and the coordinator included.
+    //  * Writers: keep last 1024, transient local, so that a reader matched a moment late (or
+    //    restarted) still gets the samples it lacks. Not keep-all: a transient-local keep-all
+    //    writer keeps even acknowledged samples for late joiners, so its history only grows
+    //    and writes end up blocked (seen: stalled and hung 3- and 5-agent runs).
+    //  * Readers: keep all, bounded. A keep-last reader drops its oldest unread sample when
+    //    full, whoever sent the new one: a flood of bad samples on a robot's topic would push
+    //    the genuine ones out before the filter sees them. A full keep-all reader refuses the
+    //    sample instead, does not acknowledge it, and the writer sends it again.
+    //  * The recorder reports its progress and agents stay within RecorderWindow of it, so no
+    //    writer ever drops a sample the recorder has not received (before this, a loaded
+    //    recorder lost samples for good: docs/DDS.md).
     constexpr std::int32_t kDepth = 1024;
-    for (auto* history : {&qos.writer.history(), &qos.reader.history()}) {
-      history->kind = eprosima::fastdds::dds::KEEP_LAST_HISTORY_QOS;
-      history->depth = kDepth;
-    }
+    qos.writer.history().kind = eprosima::fastdds::dds::KEEP_LAST_HISTORY_QOS;
+    qos.writer.history().depth = kDepth;
+    qos.reader.history().kind = eprosima::fastdds::dds::KEEP_ALL_HISTORY_QOS;
     for (auto* limits : {&qos.writer.resource_limits(), &qos.reader.resource_limits()}) {
       limits->max_samples = kDepth;
       limits->max_instances = 1;

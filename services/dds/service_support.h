@@ -10,6 +10,8 @@
 #include <chrono>
 #include <condition_variable>
 #include <deque>
+#include <atomic>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -108,8 +110,14 @@ struct WriterLost {
   std::string topic_robot_id;
 };
 
-using InboxEvent =
-    std::variant<StateArrival, WriterLost, msg::RunControl, msg::Scenario, msg::ProcessStatus>;
+/// The status writer of process `process_name` lost liveliness or was unmatched (the process
+/// died or left).
+struct ProcessLost {
+  std::string process_name;
+};
+
+using InboxEvent = std::variant<StateArrival, WriterLost, msg::RunControl, msg::Scenario,
+                                msg::ProcessStatus, ProcessLost>;
 
 /// Thread-safe queue of events from Fast DDS listener threads to the service thread.
 class Inbox {
@@ -140,16 +148,30 @@ class StateReaders {
 };
 
 /// Reader of the scenario, run control and status topics feeding `inbox` (each optional).
-struct ControlReaders {
+/// A process speaks only for itself: a ProcessStatus whose process_name is not the name of the
+/// participant that published it is dropped (and counted). When the status writer of a process
+/// goes away, a ProcessLost event names the process.
+class ControlReaders {
+ public:
   ControlReaders(std::shared_ptr<dds::Participant> participant, Inbox* inbox, bool scenario,
                  bool control, bool status);
+  /// ProcessStatus samples dropped because they spoke for another process.
+  std::uint64_t impostor_statuses() const { return impostor_statuses_.load(); }
+
+ private:
+  std::mutex mutex_;
+  std::map<dds::Guid, std::string> status_writers_;  // status writer → process it speaks for
+  std::atomic<std::uint64_t> impostor_statuses_{0};
+
+ public:
   std::unique_ptr<dds::Reader<msg::Scenario>> scenario_reader;
   std::unique_ptr<dds::Reader<msg::RunControl>> control_reader;
   std::unique_ptr<dds::Reader<msg::ProcessStatus>> status_reader;
 };
 
-/// State topic QoS for a run: lock-step keeps every sample (KEEP_ALL, bounded, writers wait
-/// for the slowest reliable reader — the recorder needs every stage), real time keeps the last.
+/// State topic QoS for a run. Lock-step: every stage sample must reach every reader (reliable,
+/// transient local, deep writer history, keep-all bounded reader history; the recorder paces
+/// the agents, runtime::RecorderWindow). Real time: the latest state matters.
 dds::TopicQos StateQosForRun(const dds::RunSettings& run);
 
 /// Waits for a valid scenario (converted and checked with core::ValidateScenario); a bad one is

@@ -110,6 +110,7 @@ RunSettings SomeRun() {
   run.time_scale = 2.5;
   run.stale_timeout = std::chrono::milliseconds(750);
   run.start_unix_ns = 1796000000123456789LL;
+  run.recorded = true;
   return run;
 }
 

@@ -13,6 +13,21 @@ SHM_BEFORE=$(ls /dev/shm | sort)
 
 fail() { echo "FAIL: $*" >&2; exit 1; }
 
+# in_use_by_others: filters a list of /dev/shm names (stdin), dropping those that a live process
+# still maps (Fast DDS maps its segments, port queues and port semaphores; a lock file X_el
+# belongs to X). Once every process of this test has ended, a file still mapped is another
+# process's (a DDS program running beside the test), not a leak of this test.
+in_use_by_others() {
+  local maps; maps=$(cat /proc/[0-9]*/maps 2>/dev/null | grep -o '/dev/shm/[^ ]*' | sort -u || true)
+  local f base
+  while read -r f; do
+    [[ -z $f ]] && continue
+    base=${f%_el}; base=${base#sem.}; base=${base%_mutex}
+    grep -qxF -e "/dev/shm/$f" -e "/dev/shm/$base" -e "/dev/shm/sem.${base}_mutex" <<<"$maps" ||
+      echo "$f"
+  done
+}
+
 # start NAME CMD...: runs CMD in the background, output in $WORK/NAME.log.
 start() {
   local name=$1; shift
@@ -53,7 +68,7 @@ cleanup() {
     kill -KILL "$pid" 2>/dev/null || true
     wait "$pid" 2>/dev/null || true
   done
-  local leftover; leftover=$(comm -13 <(echo "$SHM_BEFORE") <(ls /dev/shm | sort) || true)
+  local leftover; leftover=$(comm -13 <(echo "$SHM_BEFORE") <(ls /dev/shm | sort) | in_use_by_others || true)
   if [[ -n $leftover ]]; then
     echo "FAIL: files left in /dev/shm: $(echo $leftover)" >&2
     status=1
