@@ -1,7 +1,18 @@
-# Benchmarks (Google Benchmark). Not run by ctest; see docs/PERFORMANCE.md for how to run them.
+# Benchmarks (core_bench: Google Benchmark; dds_bench: its own multi-process driver). Not run by
+# ctest: tests/bench/run_all.sh runs them all (docs/PERFORMANCE.md).
 find_package(benchmark REQUIRED)
 
 # core_bench: the control law (one robot's share, the whole team) and the central simulator.
 add_executable(core_bench core_bench.cc)
 target_link_libraries(core_bench PRIVATE mocam_core benchmark::benchmark mocam_warnings)
 set_target_properties(core_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/bench)
+
+# dds_bench: mocam's DDS path against a bare Fast DDS ping-pong (latency), and lock-step
+# throughput of `mocam run` against the bound of the bare round trip. Needs the DDS services.
+if(TARGET mocam_services)
+  add_executable(dds_bench dds_bench.cc)
+  target_link_libraries(dds_bench PRIVATE mocam_services mocam_dds mocam_runtime mocam_core
+                        CLI11::CLI11 nlohmann_json::nlohmann_json mocam_warnings)
+  target_compile_definitions(dds_bench PRIVATE MOCAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  set_target_properties(dds_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/bench)
+endif()

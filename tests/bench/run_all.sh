@@ -1,0 +1,167 @@
+#!/usr/bin/env bash
+# Runs every benchmark of tests/bench against an existing build and prints one table
+# (docs/PERFORMANCE.md). Builds nothing: build first, e.g.
+#
+#   cmake -S . -B build-bench -DCMAKE_BUILD_TYPE=Release && cmake --build build-bench -j2
+#   tests/bench/run_all.sh build-bench
+#
+# What it runs, in this order (about 10 minutes on the 2-core project machine):
+#   1. core_bench: the pure core (5 repetitions, medians);
+#   2. dds_bench cpu: mocam's own code per received sample, without DDS;
+#   3. dds_bench latency: mocam's DDS path against bare Fast DDS, interleaved rounds,
+#      shared memory and UDP on loopback, lock-step and real-time state QoS;
+#   4. dds_bench throughput: `mocam run --mode lockstep` of paper scenario 1 (whole run) and of
+#      eight-robots-obstacles (t_max cut to MOCAM_BENCH_E8_TMAX scenario seconds), each between
+#      two bare round-trip measurements.
+#
+# Every DDS participant is confined to this host (local profile: 127.0.0.1 + shared memory);
+# the script prints the packets eth0 sent while it ran, which must be 0 (other programs on the
+# machine could add to that counter; nothing of ours does).
+#
+# Environment: MOCAM_BENCH_OUT (results, default BUILD/bench-results), MOCAM_BENCH_DOMAIN
+# (first of three DDS domains, default 211), MOCAM_BENCH_SAMPLES (latency samples per
+# configuration and path, default 20000), MOCAM_BENCH_ROUNDS (default 10),
+# MOCAM_BENCH_E8_TMAX (default 20), MOCAM_BENCH_SKIP (comma list of core,cpu,latency,throughput).
+set -euo pipefail
+
+ROOT=$(cd "$(dirname "$0")/../.." && pwd)
+BUILD=$(cd "${1:-$ROOT/build-bench}" && pwd)
+OUT=${MOCAM_BENCH_OUT:-$BUILD/bench-results}
+DOMAIN=${MOCAM_BENCH_DOMAIN:-211}
+SAMPLES=${MOCAM_BENCH_SAMPLES:-20000}
+ROUNDS=${MOCAM_BENCH_ROUNDS:-10}
+E8_TMAX=${MOCAM_BENCH_E8_TMAX:-20}
+SKIP=${MOCAM_BENCH_SKIP:-}
+
+CORE=$BUILD/tests/bench/core_bench
+DDS=$BUILD/tests/bench/dds_bench
+MOCAM=$BUILD/bin/mocam
+for f in "$CORE" "$DDS" "$MOCAM"; do
+  if [[ ! -x $f ]]; then
+    echo "run_all.sh: $f is missing; build first: cmake --build $BUILD -j2" >&2
+    exit 2
+  fi
+done
+skip() { [[ ",$SKIP," == *",$1,"* ]]; }
+
+mkdir -p "$OUT"
+ETH0_BEFORE=$(cat /sys/class/net/eth0/statistics/tx_packets 2>/dev/null || echo 0)
+{
+  echo "date: $(date -Is)"
+  echo "host: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//')"
+  echo "load before: $(cut -d' ' -f1-3 /proc/loadavg)"
+  echo "git: $(git -C "$ROOT" rev-parse --short HEAD 2>/dev/null || echo '?')" \
+       "$(git -C "$ROOT" status --porcelain 2>/dev/null | wc -l) changed files in the working tree"
+} > "$OUT/machine.txt"
+cat "$OUT/machine.txt"
+
+if ! skip core; then
+  echo "== core_bench" >&2
+  "$CORE" --benchmark_repetitions=5 --benchmark_report_aggregates_only=true \
+    --benchmark_out="$OUT/core.json" --benchmark_out_format=json > "$OUT/core.txt"
+fi
+if ! skip cpu; then
+  echo "== dds_bench cpu" >&2
+  "$DDS" cpu > "$OUT/cpu.txt"
+fi
+if ! skip latency; then
+  echo "== dds_bench latency ($SAMPLES samples x 3 paths x 4 configurations, $ROUNDS rounds)" >&2
+  "$DDS" latency --samples "$SAMPLES" --rounds "$ROUNDS" --domain "$DOMAIN" \
+    --json "$OUT/latency.json" > "$OUT/latency.txt"
+fi
+if ! skip throughput; then
+  echo "== dds_bench throughput: paper-scenario-1" >&2
+  "$DDS" throughput --mocam "$MOCAM" --scenario "$ROOT/deploy/scenarios/paper-scenario-1.yaml" \
+    --out "$OUT/run-paper-scenario-1" --domain $((DOMAIN + 1)) --ping-domain $((DOMAIN + 2)) \
+    --json "$OUT/throughput-paper-scenario-1.json" > "$OUT/throughput-paper-scenario-1.txt" || true
+  echo "== dds_bench throughput: eight-robots-obstacles (t_max $E8_TMAX s)" >&2
+  "$DDS" throughput --mocam "$MOCAM" --scenario "$ROOT/deploy/scenarios/eight-robots-obstacles.yaml" \
+    --out "$OUT/run-eight-robots-obstacles" --domain $((DOMAIN + 1)) --ping-domain $((DOMAIN + 2)) \
+    --t-max "$E8_TMAX" --json "$OUT/throughput-eight-robots-obstacles.json" \
+    > "$OUT/throughput-eight-robots-obstacles.txt" || true
+fi
+ETH0_AFTER=$(cat /sys/class/net/eth0/statistics/tx_packets 2>/dev/null || echo 0)
+echo "load after: $(cut -d' ' -f1-3 /proc/loadavg)" >> "$OUT/machine.txt"
+# Port files of our domains left behind (segments have random names: other programs' runs on
+# this host create and leave them too, so only the ports can be attributed).
+NEW_SHM=0
+for d in "$DOMAIN" $((DOMAIN + 1)) $((DOMAIN + 2)); do
+  lo=$((7400 + 250 * d)); hi=$((lo + 249))
+  for f in /dev/shm/fastrtps_port* /dev/shm/sem.fastrtps_port*; do
+    [[ -e $f ]] || continue
+    p=$(basename "$f" | sed -E 's/^(sem\.)?fastrtps_port([0-9]+).*/\2/')
+    if (( p >= lo && p <= hi )); then NEW_SHM=$((NEW_SHM + 1)); fi
+  done
+done
+
+python3 - "$OUT" "$((ETH0_AFTER - ETH0_BEFORE))" "$NEW_SHM" <<'EOF'
+import json, os, sys
+out, eth0, new_shm = sys.argv[1], int(sys.argv[2]), int(sys.argv[3])
+def load(name):
+    p = os.path.join(out, name)
+    return json.load(open(p)) if os.path.exists(p) else None
+rows = []
+def row(section, what, value, baseline="", ratio="", target=""):
+    rows.append((section, what, value, baseline, ratio, target))
+
+core = load("core.json")
+if core:
+    med = {b["run_name"]: b for b in core["benchmarks"] if b.get("aggregate_name") == "median"}
+    def t(name):
+        b = med.get(name)
+        return None if b is None else (b["cpu_time"], b["time_unit"])
+    for name, label in [("BM_PaperShareInput/scenario:1/robot:0", "ShareInput, paper 1, shadowee"),
+                        ("BM_PaperShareInput/scenario:1/robot:1", "ShareInput, paper 1, shadower"),
+                        ("BM_PaperShareInput/scenario:2/robot:0", "ShareInput, paper 2, shadowee"),
+                        ("BM_PaperShareInput/scenario:2/robot:1", "ShareInput, paper 2, shadower"),
+                        ("BM_ShareInput/robots:128/obstacles:16/shadower:0", "ShareInput, 128 robots, 16 obstacles"),
+                        ("BM_AllInputs/robots:128/obstacles:0", "AllInputs, 128 robots"),
+                        ("BM_SimulatePaperScenario1/record:0", "simulate paper 1, 200k RK4 steps"),
+                        ("BM_SimulatePaperScenario1/record:1", "  same, recording every 0.1 s")]:
+        v = t(name)
+        if v:
+            target = ""
+            if name.startswith("BM_PaperShareInput"):
+                target = "< 1 us: " + ("met" if v[0] < 1000 else "NOT met")
+            if name.endswith("record:0"):
+                target = "< 0.2 s: " + ("met" if v[0] < 200 else "NOT met")
+            row("core (median CPU)", label, "%.0f %s" % v, "", "", target)
+
+lat = load("latency.json")
+if lat:
+    for r in lat["rows"]:
+        b, m, h, i = r["bare"], r["mocam"], r["handoff"], r["inline"]
+        what = "%s %s %s" % (r["transport"], r["qos"], r["metric"])
+        for q, key, limit in (("p50", "p50_us", 1.10), ("p99", "p99_us", 1.5), ("p99.9", "p999_us", None)):
+            ratio = m[key] / b[key] if b[key] else 0
+            target = ""
+            if r["metric"] == "one-way" and limit:
+                target = "<= %.2fx: %s" % (limit, "met" if ratio <= limit else "NOT met")
+            row("latency (us)", "%s %s" % (what, q), "%.1f" % m[key], "%.1f" % b[key],
+                "%.2fx (hand-off %.2fx, inline %.2fx)" % (ratio, h[key] / b[key] if b[key] else 0,
+                                                          i[key] / b[key] if b[key] else 0), target)
+    row("latency (us)", "samples per path and configuration", str(lat["rows"][0]["mocam"]["samples"]))
+for name in ("paper-scenario-1", "eight-robots-obstacles"):
+    th = load("throughput-%s.json" % name)
+    if not th:
+        continue
+    row("lock-step (steps/s)", "%s (%d robots) vs 1/(4 bare rtt p50)" % (name, th["robots"]),
+        "%.0f" % th["steps_per_s"], "%.0f" % th["latency_bound_steps_per_s"],
+        "%.1f%%" % (100 * th["share_of_latency_bound"]),
+        ">= 70%%: %s" % ("met" if th["share_of_latency_bound"] >= 0.7 else "NOT met"))
+    row("lock-step (steps/s)", "  same vs min(that, CPU bound)", "%.0f" % th["steps_per_s"],
+        "%.0f" % th["bound_steps_per_s"], "%.1f%%" % (100 * th["share_of_bound"]),
+        ">= 70%%: %s" % ("met" if th["share_of_bound"] >= 0.7 else "NOT met"))
+row("network rule", "eth0 tx packets while benchmarking", str(eth0), "", "", "0: " + ("met" if eth0 == 0 else "CHECK"))
+row("network rule", "port files of our domains left in /dev/shm", str(new_shm), "", "", "0: " + ("met" if new_shm == 0 else "CHECK"))
+
+w = [max(len(str(r[i])) for r in rows + [("section", "what", "mocam / value", "baseline", "ratio", "target")]) for i in range(6)]
+hdr = ("section", "what", "mocam / value", "baseline", "ratio", "target")
+print()
+print("  ".join(str(hdr[i]).ljust(w[i]) for i in range(6)))
+print("  ".join("-" * w[i] for i in range(6)))
+for r in rows:
+    print("  ".join(str(r[i]).ljust(w[i]) for i in range(6)))
+EOF
+echo
+echo "details: $OUT/*.txt, *.json; machine and load: $OUT/machine.txt"
