@@ -74,7 +74,15 @@ TopicQos ScenarioQos() { return ReliableTransientLocal(1); }
 
 TopicQos RobotStateQos(const StateQosOptions& options) {
   TopicQos q = ReliableTransientLocal(options.depth);
-  AutomaticLiveliness(&q, options.liveliness_lease);
+  // Manual by topic, not automatic: Fast DDS 2.9.1 asserts every automatic writer of a reader's
+  // participant whenever any remote participant asserts its automatic writers (eProsima/Fast-DDS
+  // #4373, fixed in 2.10+ by #4501), so a killed robot stayed "alive" while any other process
+  // lived and was noticed only at the participant lease (3 s, measured). A manual-by-topic writer
+  // is asserted by its own writes and Writer::AssertLiveliness, per writer.
+  for (fdds::LivelinessQosPolicy* l : {&q.writer.liveliness(), &q.reader.liveliness()}) {
+    l->kind = fdds::MANUAL_BY_TOPIC_LIVELINESS_QOS;
+    l->lease_duration = ToDuration(options.liveliness_lease);
+  }
   q.writer.deadline().period = ToDuration(options.deadline);
   q.reader.deadline().period = ToDuration(options.deadline);
   // One instance (this robot) per topic; a few more so a misaddressed sample is seen and
@@ -89,6 +97,8 @@ TopicQos RobotStateQos(const StateQosOptions& options) {
 }
 
 TopicQos RunControlQos() { return ReliableTransientLocal(8); }
+
+TopicQos ResumeQos() { return ReliableTransientLocal(1); }
 
 TopicQos ProcessStatusQos() {
   TopicQos q = ReliableTransientLocal(1);

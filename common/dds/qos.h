@@ -35,8 +35,9 @@ struct StateQosOptions {
   /// fires when a robot is silent this long (also for a live robot waiting in lock-step).
   /// Use RunSettings::stale_timeout, the same on every process, or the endpoints do not match.
   std::chrono::milliseconds deadline{500};
-  /// Automatic liveliness lease: a killed robot process is noticed within about this long.
-  std::chrono::milliseconds liveliness_lease{500};
+  /// Automatic liveliness lease: a killed robot process is noticed within about this long
+  /// (asserted every lease / 2; docs/RELIABILITY.md asks for detection within 0.5 s).
+  std::chrono::milliseconds liveliness_lease{300};
   /// Keep-last depth on both sides (real time: the latest state matters; the lock-step runs
   /// of the services override history and limits, services::StateQosForRun).
   std::int32_t depth = 32;
@@ -48,6 +49,10 @@ TopicQos ScenarioQos();
 TopicQos RobotStateQos(const StateQosOptions& options = {});
 /// rt/mocam/run_control: the last 8 commands reach a late joiner, in order.
 TopicQos RunControlQos();
+
+/// Resume points (RobotResumeTopic): reliable, transient local, keep last 1, so a restarted
+/// agent gets the latest at once.
+TopicQos ResumeQos();
 /// rt/mocam/process_status: the latest status of every process (keyed by name).
 TopicQos ProcessStatusQos();
 

@@ -32,6 +32,12 @@ std::string RobotStateTopic(std::string_view robot_id) {
   return topic;
 }
 
+std::string RobotResumeTopic(std::string_view robot_id) {
+  std::string topic = RobotStateTopic(robot_id);
+  topic.replace(topic.size() - kStateSuffix.size(), kStateSuffix.size(), "/resume");
+  return topic;
+}
+
 std::optional<std::string> RobotIdOfStateTopic(std::string_view topic) {
   if (topic.size() <= kStatePrefix.size() + kStateSuffix.size() ||
       topic.substr(0, kStatePrefix.size()) != kStatePrefix ||

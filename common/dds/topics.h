@@ -31,6 +31,11 @@ bool IsValidRobotId(std::string_view id);
 /// `rt/mocam/robot/<robot_id>/state`. Throws std::invalid_argument unless IsValidRobotId.
 std::string RobotStateTopic(std::string_view robot_id);
 
+/// `rt/mocam/robot/<robot_id>/resume`: the coordinator → a restarted agent of that robot, the
+/// committed state to resume from (RobotState; reliable, transient local, keep last 1).
+/// Throws std::invalid_argument unless IsValidRobotId.
+std::string RobotResumeTopic(std::string_view robot_id);
+
 /// The robot id of a state topic name, or nullopt if `topic` is not one.
 std::optional<std::string> RobotIdOfStateTopic(std::string_view topic);
 

@@ -69,6 +69,12 @@ class Writer {
   /// Publishes a copy of `sample`. Returns false if Fast DDS refused it (never throws).
   bool Write(const Msg& sample) { return writer_->write(const_cast<Msg*>(&sample)); }
 
+  /// Asserts the liveliness of a MANUAL_BY_TOPIC writer (every write does too); call more
+  /// often than the lease while not writing. False if Fast DDS refused.
+  bool AssertLiveliness() {
+    return writer_->assert_liveliness() == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK;
+  }
+
   /// Readers currently matched.
   std::size_t matched() const { return matched_.load(); }
 

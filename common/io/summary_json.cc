@@ -65,6 +65,10 @@ nlohmann::ordered_json SummaryJson(const core::RunSummary& summary, const core::
   j["min_obstacle_clearance"] = OrNull(summary.min_obstacle_clearance);
   j["min_robot_clearance"] = OrNull(summary.min_robot_clearance);
   j["capture_radius"] = scenario.capture_radius;
+  j["gaps"] = nlohmann::ordered_json::array();
+  for (const RunMetadata::Gap& g : metadata.gaps) {
+    j["gaps"].push_back({{"t_from", g.t_from}, {"t_to", g.t_to}, {"robots", g.robots}});
+  }
   j["integrator"] = {
       {"method", IntegratorName(o.method)},
       {"step", o.step_s},

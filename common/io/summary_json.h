@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "common/core/measures.h"
 #include "common/core/scenario.h"
@@ -35,6 +36,15 @@ struct RunMetadata {
   std::optional<std::size_t> evaluations;
   /// Where the measures were taken: "integration steps" (simulate) or "recorded instants".
   std::string measured_at = "integration steps";
+  /// Real-time recordings: intervals with no rows because a robot's state was stale (its
+  /// process was killed, its link cut, ...); the rows on either side are compared as any two
+  /// consecutive rows (L non-increasing). Empty for simulate and lock-step runs.
+  struct Gap {
+    double t_from = 0.0;  ///< time of the last row before the gap, s
+    double t_to = 0.0;    ///< time of the first row after it (t_end if it never closed), s
+    std::vector<std::string> robots;  ///< the robots that were stale
+  };
+  std::vector<Gap> gaps;
 };
 
 /// The metadata of a central simulation of `scenario`.

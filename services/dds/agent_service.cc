@@ -1,11 +1,13 @@
 #include "services/dds/agent_service.h"
 
+#include <cmath>
 #include <deque>
 #include <map>
 #include <sstream>
 
 #include "common/core/lyapunov.h"
 #include "common/dds/identity.h"
+#include "common/dds/qos.h"
 #include "common/dds/topics.h"
 #include "common/runtime/lockstep_agent.h"
 #include "common/runtime/realtime_agent.h"
@@ -44,6 +46,12 @@ class Agent {
       if (i != robot) peers_.push_back(i);
     }
     readers_ = std::make_unique<StateReaders>(participant, scenario_, peers_, qos_, inbox_);
+    dds::Reader<msg::RobotState>::Callbacks resume;
+    resume.on_sample = [inbox](const msg::RobotState& data, const dds::SampleMeta& meta) {
+      inbox->Push(ResumeArrival{data, meta});
+    };
+    resume_reader_ = std::make_unique<dds::Reader<msg::RobotState>>(
+        participant, dds::RobotResumeTopic(id_), dds::ResumeQos().reader, std::move(resume));
   }
 
   /// Handles one event; returns false once the run is over (DONE or STOP).
@@ -68,7 +76,20 @@ class Agent {
     }
     if (auto* lost = std::get_if<WriterLost>(&event)) {
       filter_.OnWriterLost(lost->writer);
-      Log("lost the state writer of " + lost->topic_robot_id + " (liveliness)");
+      // Only the loss of the robot's bound source matters (not of a rejected impostor's).
+      if (filter_.LastFresh(lost->topic_robot_id) &&
+          filter_.IsStale(lost->topic_robot_id, Clock::now())) {
+        Log("lost the state writer of " + lost->topic_robot_id + " (liveliness)");
+        if (started_) {
+          status_->Publish(msg::PROCESS_HOLDING,
+                           "lost the state of " + lost->topic_robot_id + " (its writer is gone)",
+                           lockstep_agent_ ? lockstep_agent_->step() : 0, filter_.rejected());
+        }
+      }
+      return true;
+    }
+    if (auto* point = std::get_if<ResumeArrival>(&event)) {
+      OnResumePoint(*point);
       return true;
     }
     if (auto* status = std::get_if<msg::ProcessStatus>(&event)) {
@@ -83,6 +104,8 @@ class Agent {
       switch (control->command()) {
         case msg::COMMAND_START:
           started_ = true;
+          start_unix_ns_ = control->stamp_unix_ns();
+          start_received_ = Clock::now();
           return true;
         case msg::COMMAND_DONE:
           Log("run done: " + control->reason().to_string());
@@ -108,11 +131,36 @@ class Agent {
   }
 
   /// Until every peer's writer is matched and START has arrived. False if the run ended first.
+  /// A START that arrives before this agent has said READY means the run went on without it
+  /// (its previous process died): it then waits for the coordinator's resume point.
   bool WaitUntilStarted() {
     bool ready_sent = false;
+    bool rejoin_logged = false;
+    const Clock::time_point since = Clock::now();
     std::vector<InboxEvent> events;
     while (!StopRequested()) {
       if (!HandleAll(&events)) return false;
+      if (started_ && !ready_sent) {
+        if (!rejoin_logged) {
+          Log("the run is under way: rejoining, waiting for a resume point from the coordinator");
+          status_->Publish(msg::PROCESS_HOLDING, "rejoining: waiting for a resume point");
+          rejoin_logged = true;
+        }
+        if (resume_ && readers_->AllMatched()) {
+          Log("resuming from step " + std::to_string(resume_->step) + ", t = " +
+              std::to_string(resume_->t_s) + " s");
+          return true;
+        }
+        if (Clock::now() - since > rejoin_timeout_) {
+          Log("error: no resume point within " +
+              std::to_string(std::chrono::duration_cast<std::chrono::seconds>(rejoin_timeout_)
+                                 .count()) +
+              " s");
+          return false;
+        }
+        inbox_->WaitAndDrain(Clock::now() + milliseconds(50), &events);
+        continue;
+      }
       if (!ready_sent && readers_->AllMatched()) {
         status_->Publish(msg::PROCESS_READY, "matched " + std::to_string(peers_.size()) + " peers");
         Log("ready: " + std::string(lockstep_ ? "lock-step" : "real-time") + ", " +
@@ -127,7 +175,7 @@ class Agent {
 
   int RunLockstep() {
     lockstep_agent_ = std::make_unique<runtime::LockstepAgent>(L_, robot_);
-    bool unsent = !PublishStep(lockstep_agent_->Start());
+    bool unsent = !PublishStep(resume_ ? lockstep_agent_->Resume(*resume_) : lockstep_agent_->Start());
     for (const runtime::RobotSample& s : early_) lockstep_agent_->Receive(s);
     early_.clear();
     status_->Publish(msg::PROCESS_RUNNING);
@@ -208,6 +256,7 @@ class Agent {
         status_->Publish(msg::PROCESS_HOLDING, why.str(), lockstep_agent_->step(),
                          filter_.rejected());
       }
+      writer_.AssertAlive();
       inbox_->WaitAndDrain(now + milliseconds(50), &events);
     }
     return 1;
@@ -216,14 +265,15 @@ class Agent {
   int RunRealtime() {
     std::vector<core::Vec2> z;
     core::RobotPositions(scenario_, core::InitialState(scenario_), &z);
-    runtime::SimulatedPlant plant(z[U(robot_)]);
+    runtime::SimulatedPlant plant(resume_ ? resume_->position : z[U(robot_)]);
     const double stale_s = std::chrono::duration<double>(run_.run.stale_timeout).count();
     runtime::RealtimeAgent agent(L_, robot_, &plant, stale_s, run_.run.time_scale);
     const auto period = std::chrono::duration_cast<Clock::duration>(
         std::chrono::duration<double>(1.0 / run_.run.control_rate_hz));
     const double dt_s = std::chrono::duration<double>(period).count() * run_.run.time_scale;
-    const Clock::time_point start = Clock::now();
-    Publish(agent.Current(0.0));
+    const Clock::time_point start = RunStartOnSteadyClock();
+    Publish(agent.Current(std::chrono::duration<double>(Clock::now() - start).count() *
+                          run_.run.time_scale));
     status_->Publish(msg::PROCESS_RUNNING);
     Clock::time_point next = start + period;
     bool holding = false;
@@ -231,7 +281,8 @@ class Agent {
     std::uint64_t missed = 0;
     std::vector<InboxEvent> events;
     while (!StopRequested()) {
-      inbox_->WaitAndDrain(next, &events);
+      writer_.AssertAlive();
+      inbox_->WaitAndDrain(std::min(next, Clock::now() + milliseconds(100)), &events);
       if (!HandleAll(&events)) break;
       const Clock::time_point now = Clock::now();
       if (now < next) continue;
@@ -306,6 +357,46 @@ class Agent {
     return false;
   }
 
+  /// A resume point from the coordinator: admitted only from the coordinator's participant,
+  /// for this run and robot, finite, and published after this process started (an older one
+  /// belongs to an earlier loss of this robot).
+  void OnResumePoint(const ResumeArrival& point) {
+    const dds::RobotStateSample wire = dds::FromMessage(point.data);
+    std::string why;
+    if (point.meta.sender != dds::ParticipantName({dds::ProcessRole::kCoordinator, "", ""})) {
+      why = "not published by the coordinator";
+    } else if (wire.run_id != run_.run.run_id) {
+      why = "of another run";
+    } else if (wire.robot_id != id_) {
+      why = "for robot " + wire.robot_id;
+    } else if (!std::isfinite(wire.t) || !wire.position.allFinite() ||
+               !std::isfinite(wire.r) || !std::isfinite(wire.theta) ||
+               !wire.velocity.allFinite() || !wire.control.allFinite()) {
+      why = "not finite";
+    } else if (lockstep_ && wire.stage != 0) {
+      why = "not a committed state";
+    } else if (point.meta.source_unix_ns < process_start_unix_ns_) {
+      return;  // of an earlier loss: wait for the current one (served every 200 ms)
+    }
+    if (!why.empty()) {
+      Log("rejected a resume point: " + why);
+      return;
+    }
+    if (!resume_) resume_ = FromWire(wire, robot_);
+  }
+
+  /// Real time: t = 0 on this process's steady clock. At the start of the run, when START
+  /// arrived (no clock synchronisation between hosts assumed). Rejoining, when the coordinator
+  /// issued START, by its stamp: the wall clocks of the coordinator's and this host must then
+  /// agree (NTP), or the scenario time of this robot is offset by their difference.
+  Clock::time_point RunStartOnSteadyClock() const {
+    if (!resume_) return start_received_;
+    const std::int64_t now_unix_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
+                                         std::chrono::system_clock::now().time_since_epoch())
+                                         .count();
+    return Clock::now() - std::chrono::nanoseconds(now_unix_ns - start_unix_ns_);
+  }
+
   /// Lock-step: publishes a newly computed sample and keeps it until the recorder has it.
   bool PublishStep(const runtime::RobotSample& sample) {
     window_.Keep(sample);
@@ -374,6 +465,13 @@ class Agent {
   std::unique_ptr<runtime::LockstepAgent> lockstep_agent_;
   runtime::RecorderWindow window_;
   const std::string recorder_name_;
+  std::unique_ptr<dds::Reader<msg::RobotState>> resume_reader_;
+  std::optional<runtime::RobotSample> resume_;  // set when rejoining a run under way
+  const std::int64_t process_start_unix_ns_ =
+      std::chrono::duration_cast<std::chrono::nanoseconds>(
+          std::chrono::system_clock::now().time_since_epoch())
+          .count();
+  const std::chrono::seconds rejoin_timeout_{30};
   std::vector<runtime::RobotSample> early_;
   std::map<int, Latest> latest_;
   struct ReceivedKey {
@@ -383,6 +481,8 @@ class Agent {
   };
   std::map<int, std::deque<ReceivedKey>> recent_keys_;
   bool started_ = false;
+  std::int64_t start_unix_ns_ = 0;    // START's stamp (the coordinator's wall clock)
+  Clock::time_point start_received_;  // when START arrived here
   int exit_status_ = 1;
   std::uint64_t failed_writes_ = 0;
 };

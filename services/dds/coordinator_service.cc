@@ -10,6 +10,7 @@
 #include "common/dds/identity.h"
 #include "common/dds/qos.h"
 #include "common/dds/topics.h"
+#include "services/dds/resume_server.h"
 #include "services/dds/run_observer.h"
 
 namespace mocam::services {
@@ -92,6 +93,7 @@ class Coordinator {
     if (!WaitReady()) return 1;
     Command(msg::COMMAND_START, 0.0, 0, "");
     start_ = Clock::now();
+    started_ = true;
     Log("all ready; start");
     const int status = Watch();
     if (options_.expect_recorder && status != 2) WaitForRecorder();
@@ -107,6 +109,7 @@ class Coordinator {
     c.command(command);
     c.t(t);
     c.step(step);
+    c.stamp_unix_ns(NowUnixNs());
     c.reason(reason.substr(0, 256).c_str());
     control_writer_.Write(c);
   }
@@ -119,6 +122,9 @@ class Coordinator {
       if (auto* s = std::get_if<msg::ProcessStatus>(&e)) {
         if (s->run_id() != run_.run.run_id) continue;
         const std::string name = s->process_name().to_string();
+        if (name == recorder_name_ && s->state() == msg::PROCESS_RUNNING) {
+          recorder_first_missing_ = std::max(recorder_first_missing_, s->step() + 1);
+        }
         if (s->state() == msg::PROCESS_READY) ready_.insert(name);
         if (s->state() == msg::PROCESS_DONE) done_.insert(name);
         if (s->state() == msg::PROCESS_FAILED && failed_.insert(name).second) {
@@ -126,12 +132,17 @@ class Coordinator {
         }
         if (s->state() == msg::PROCESS_HOLDING) Log(name + " holds: " + s->reason().to_string());
       } else if (auto* a = std::get_if<StateArrival>(&e)) {
-        observer_.OnState(*a);
+        if (observer_.OnState(*a)) resume_.Keep(*a, run_.scenario, observer_.lockstep());
       } else if (auto* lost = std::get_if<WriterLost>(&e)) {
         observer_.OnWriterLost(*lost);
-        if (end_reason_.empty()) {  // after the end, agents leaving is the expected
-          Log("robot " + lost->topic_robot_id + " lost (its state writer is gone)");
+        const std::string& id = lost->topic_robot_id;
+        // Only the loss of the robot's bound source counts (not of a rejected impostor's).
+        if (!end_reason_.empty() || !observer_.filter().LastFresh(id) ||
+            !observer_.filter().IsStale(id, Clock::now())) {
+          continue;
         }
+        Log("robot " + id + " lost (its state writer is gone)");
+        if (started_) resume_.OnLost(id, Clock::now());
       }
     }
   }
@@ -201,6 +212,9 @@ class Coordinator {
         Log("done: " + end_reason_ + ", final L = " + std::to_string(summary.final_L));
         return summary.converged ? 0 : 1;
       }
+      resume_.Serve(now, recorder_first_missing_, [&](const std::string& id) {
+        return !observer_.filter().IsStale(id, now);
+      });
       // Robots gone silent: reported once, stopped after the lost timeout.
       for (const std::string& id : observer_.filter().StaleRobots(now)) {
         if (!observer_.filter().LastFresh(id)) continue;  // has not started publishing yet
@@ -266,6 +280,10 @@ class Coordinator {
   std::set<std::string> failed_;
   std::uint64_t control_sequence_ = 0;
   Clock::time_point start_;
+  bool started_ = false;
+  const std::string recorder_name_ = dds::ParticipantName({dds::ProcessRole::kRecorder, "", ""});
+  std::uint64_t recorder_first_missing_ = 0;  // from the recorder's progress reports
+  ResumeServer resume_{participant_, run_};
   std::string end_reason_;
 };
 

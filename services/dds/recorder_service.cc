@@ -1,5 +1,6 @@
 #include "services/dds/recorder_service.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -115,7 +116,8 @@ class Recorder {
       } else {
         const Clock::time_point now = Clock::now();
         if (now >= next_record) {
-          RecordLatest(/*last=*/end.has_value());
+          TrackGaps(now);
+          if (!gap_open_) RecordLatest(/*last=*/end.has_value());
           next_record += record_period;
           if (next_record < now) next_record = now + record_period;
         }
@@ -179,11 +181,39 @@ class Recorder {
     monitor_.Add(t, row.position, row.L);
     trace_.Append(row);
     last_row_t_ = t;
+    if (gap_closing_) {
+      gaps_.back().t_to = t;
+      gap_closing_ = false;
+      Log("gap in the recording closed at t = " + std::to_string(t) + " s");
+    }
     if (last) finished_ = true;
+  }
+
+  /// Real time: no row while a robot's state is stale; the interval is a gap of the summary.
+  void TrackGaps(Clock::time_point now) {
+    if (!last_row_t_) return;  // not recording yet
+    std::vector<std::string> stale = observer_.filter().StaleRobots(now);
+    if (!stale.empty() && !gap_open_) {
+      gap_open_ = true;
+      gaps_.push_back({*last_row_t_, *last_row_t_, stale});
+      std::string names;
+      for (const std::string& id : stale) names += " " + id;
+      Log("gap in the recording from t = " + std::to_string(*last_row_t_) + " s: stale" + names);
+    } else if (!stale.empty()) {
+      for (const std::string& id : stale) {
+        auto& robots = gaps_.back().robots;
+        if (std::find(robots.begin(), robots.end(), id) == robots.end()) robots.push_back(id);
+      }
+    } else if (gap_open_) {
+      gap_open_ = false;
+      gap_closing_ = true;  // the next row's time closes it
+    }
   }
 
   void WriteSummaryAndFigures() {
     io::RunMetadata meta;
+    if (gap_open_ && !gaps_.empty()) gaps_.back().t_to = monitor_.summary().t_end;
+    meta.gaps = gaps_;
     meta.producer = "recorder";
     meta.stop_reason = stop_reason_;
     meta.integration = scenario_.integration;
@@ -214,6 +244,9 @@ class Recorder {
   std::optional<double> last_row_t_;
   bool finished_ = false;
   std::string stop_reason_;
+  std::vector<io::RunMetadata::Gap> gaps_;
+  bool gap_open_ = false;
+  bool gap_closing_ = false;
   std::optional<std::uint64_t> recorded_;  // last step recorded (lock-step)
   std::optional<std::uint64_t> reported_;  // last step reported to the agents
   Clock::time_point reported_at_{};

@@ -102,13 +102,23 @@ runtime::RobotSample FromWire(const dds::RobotStateSample& wire, int robot) {
 
 StateWriter::StateWriter(std::shared_ptr<dds::Participant> participant,
                          const core::Scenario& scenario, int robot, std::uint64_t run_id,
-                         const dds::TopicQos& qos, bool lockstep)
+                         const dds::TopicQos& qos, bool lockstep, const std::string& topic)
     : scenario_(scenario),
       run_id_(run_id),
       lockstep_(lockstep),
       incarnation_(dds::RandomIncarnation()),
-      writer_(std::move(participant), dds::RobotStateTopic(RobotIds(scenario)[U(robot)]),
+      writer_(std::move(participant),
+              topic.empty() ? dds::RobotStateTopic(RobotIds(scenario)[U(robot)]) : topic,
               qos.writer) {}
+
+void StateWriter::AssertAlive() {
+  // A third of the 300 ms lease (dds::StateQosOptions::liveliness_lease).
+  constexpr std::chrono::milliseconds kAssertEvery{100};
+  const auto now = std::chrono::steady_clock::now();
+  if (now - asserted_ < kAssertEvery) return;
+  asserted_ = now;
+  writer_.AssertLiveliness();
+}
 
 bool StateWriter::Publish(const runtime::RobotSample& sample, dds::Health health,
                           const std::string& reason) {

@@ -60,12 +60,19 @@ runtime::RobotSample FromWire(const dds::RobotStateSample& wire, int robot);
 /// Publishes one robot's states with the header fields (run, incarnation, sequence, stamp).
 class StateWriter {
  public:
+  /// `topic`: the robot's state topic unless given (the coordinator publishes resume points
+  /// with the same header fields on dds::RobotResumeTopic).
   StateWriter(std::shared_ptr<dds::Participant> participant, const core::Scenario& scenario,
-              int robot, std::uint64_t run_id, const dds::TopicQos& qos, bool lockstep);
+              int robot, std::uint64_t run_id, const dds::TopicQos& qos, bool lockstep,
+              const std::string& topic = "");
   /// Returns false if Fast DDS refused the sample.
   bool Publish(const runtime::RobotSample& sample, dds::Health health = dds::Health::kOk,
                const std::string& reason = "");
   std::size_t matched() const { return writer_.matched(); }
+  /// Tells the readers this robot is alive without publishing a state (manual-by-topic
+  /// liveliness, dds::RobotStateQos): a lock-step agent waiting for a peer calls it from its loop,
+  /// at most every kAssertEvery.
+  void AssertAlive();
   /// Waits until every matched reader has acknowledged every sample (so that an agent leaving
   /// at the end does not take its last states with it); false on timeout.
   bool WaitForAcknowledgments(std::chrono::milliseconds timeout) {
@@ -78,6 +85,7 @@ class StateWriter {
   bool lockstep_;
   std::uint64_t incarnation_;
   std::uint64_t sequence_ = 0;
+  std::chrono::steady_clock::time_point asserted_{};
   dds::Writer<msg::RobotState> writer_;
 };
 
@@ -110,6 +118,12 @@ struct WriterLost {
   std::string topic_robot_id;
 };
 
+/// A resume point on this agent's dds::RobotResumeTopic, as it arrived.
+struct ResumeArrival {
+  msg::RobotState data;
+  dds::SampleMeta meta;
+};
+
 /// The status writer of process `process_name` lost liveliness or was unmatched (the process
 /// died or left).
 struct ProcessLost {
@@ -117,7 +131,7 @@ struct ProcessLost {
 };
 
 using InboxEvent = std::variant<StateArrival, WriterLost, msg::RunControl, msg::Scenario,
-                                msg::ProcessStatus, ProcessLost>;
+                                msg::ProcessStatus, ProcessLost, ResumeArrival>;
 
 /// Thread-safe queue of events from Fast DDS listener threads to the service thread.
 class Inbox {

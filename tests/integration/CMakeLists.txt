@@ -48,3 +48,12 @@ mocam_integration_test(late_joining_agent ARGS ${S}/paper-scenario-1.yaml lockst
 mocam_integration_test(rogue_flood ARGS ${S}/paper-scenario-2.yaml lockstep
   ENV ROGUE_TARGET=prey ROGUE_AS=hunter EXPECT_EQUAL_TO_SIMULATE=1)
 mocam_integration_test(launcher_paper1 SCRIPT launcher_run.sh ARGS ${S}/paper-scenario-1.yaml)
+
+# Faults (issue 4, docs/RELIABILITY.md); figures go to build/reliability/*.tsv.
+set(MOCAM_RELIABILITY_DIR ${CMAKE_BINARY_DIR}/reliability)
+mocam_integration_test(fault_agent_kill_lockstep SCRIPT fault_agent_kill.sh
+  ARGS ${S}/paper-scenario-2.yaml lockstep hunter prey
+  ENV MOCAM_RELIABILITY_DIR=${MOCAM_RELIABILITY_DIR})
+mocam_integration_test(fault_agent_kill_realtime SCRIPT fault_agent_kill.sh
+  ARGS ${S}/paper-scenario-2.yaml realtime hunter prey --time-scale 5 --rate 50
+  ENV MOCAM_RELIABILITY_DIR=${MOCAM_RELIABILITY_DIR})

@@ -38,6 +38,53 @@ start() {
 
 pid_of() { local v="PID_${1//[^A-Za-z0-9_]/_}"; echo "${!v}"; }
 
+# now_s: wall clock, seconds with ms (for the figures of fault tests).
+now_s() { date +%s.%3N; }
+
+# kill_hard NAME: SIGKILLs process NAME (the stimulus of a fault test) and notes the /dev/shm
+# files it maps: a killed Fast DDS process leaves them behind, and this test, as its supervisor,
+# removes them at the end once no live process maps them (as the launcher does for its
+# children). Sets KILLED_AT (now_s).
+KILLED_SHM=()
+kill_hard() {
+  local pid; pid=$(pid_of "$1")
+  local f
+  for f in $(grep -o '/dev/shm/[^ ]*' "/proc/$pid/maps" 2>/dev/null | sort -u); do
+    KILLED_SHM+=("${f#/dev/shm/}")
+  done
+  kill -KILL "$pid"
+  KILLED_AT=$(now_s)
+  set +e; wait "$pid" 2>/dev/null; set -e
+}
+
+# wait_log_time NAME PATTERN SECONDS: as wait_log, polling every 10 ms; prints now_s when seen.
+wait_log_time() {
+  local deadline=$((SECONDS + $3))
+  until grep -qE "$2" "$WORK/$1.log" 2>/dev/null; do
+    ((SECONDS < deadline)) || fail "no '$2' in $1's log after $3 s"
+    sleep 0.01
+  done
+  now_s
+}
+
+# figure NAME VALUE: a measured figure of this test, printed and appended to
+# $MOCAM_RELIABILITY_DIR/<test>.tsv when that variable is set (docs/RELIABILITY.md).
+figure() {
+  echo "FIGURE $1 = $2"
+  if [[ -n ${MOCAM_RELIABILITY_DIR:-} ]]; then
+    mkdir -p "$MOCAM_RELIABILITY_DIR"
+    if [[ -z ${FIGURES_STARTED:-} ]]; then  # this run's figures replace the last run's
+      rm -f "$MOCAM_RELIABILITY_DIR/${FAULT_NAME:-$(basename "$0" .sh)}.tsv"
+      FIGURES_STARTED=1
+    fi
+    printf '%s\t%s\t%s\n' "${FAULT_NAME:-$(basename "$0" .sh)}" "$1" "$2" \
+      >>"$MOCAM_RELIABILITY_DIR/${FAULT_NAME:-$(basename "$0" .sh)}.tsv"
+  fi
+}
+
+# ms_between T0 T1: milliseconds from T0 to T1 (now_s values).
+ms_between() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%d", (b - a) * 1000 }'; }
+
 # wait_for NAME SECONDS: waits for process NAME to exit; its status in $STATUS.
 wait_for() {
   local pid; pid=$(pid_of "$1")
@@ -67,6 +114,13 @@ cleanup() {
     for _ in $(seq 50); do kill -0 "$pid" 2>/dev/null || break; sleep 0.1; done
     kill -KILL "$pid" 2>/dev/null || true
     wait "$pid" 2>/dev/null || true
+  done
+  local f base
+  for f in "${KILLED_SHM[@]}"; do  # a killed process's files, unless someone maps them now
+    [[ -e /dev/shm/$f ]] || continue
+    base=${f#sem.}; base=${base%_mutex}; base=${base%_el}
+    if [[ -z $(printf '%s\n' "$f" | in_use_by_others) ]]; then continue; fi
+    rm -f "/dev/shm/$base" "/dev/shm/${base}_el" "/dev/shm/sem.${base}_mutex"
   done
   local leftover; leftover=$(comm -13 <(echo "$SHM_BEFORE") <(ls /dev/shm | sort) | in_use_by_others || true)
   if [[ -n $leftover ]]; then

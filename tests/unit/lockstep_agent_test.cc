@@ -182,3 +182,99 @@ TEST(StepAssemblerTest, HandsOutWholeStepsInOrder) {
 
 }  // namespace
 }  // namespace mocam::runtime
+
+namespace mocam::runtime {
+namespace {
+
+// A robot's process dies mid-run and a new one resumes from a committed state it published
+// earlier (as the coordinator serves it: possibly several steps behind the latest), replaying
+// the peers' samples it gets from their histories. Its later samples, and every peer's, must be
+// exactly those of the uninterrupted run: lock-step determinism makes the replay invisible.
+void ExpectRestartIsInvisible(const Scenario& scenario_in, int victim, std::size_t kill_after,
+                              std::uint64_t steps_back) {
+  Scenario scenario = scenario_in;
+  scenario.integration.t_max_s = 5.0;
+  const core::LyapunovFunction L(scenario);
+  const int robots = L.num_robots();
+  std::vector<std::unique_ptr<LockstepAgent>> agents;
+  std::vector<RobotSample> log;  // every sample published, in order (the peers' histories)
+  std::deque<RobotSample> bus;
+  for (int i = 0; i < robots; ++i) {
+    agents.push_back(std::make_unique<LockstepAgent>(L, i));
+    bus.push_back(agents.back()->Start());
+  }
+  const auto deliver = [&](const RobotSample& sample) {
+    for (int i = 0; i < robots; ++i) {
+      auto& agent = agents[static_cast<std::size_t>(i)];
+      if (agent == nullptr || i == sample.robot) continue;
+      agent->Receive(sample);
+      while (auto next = agent->TryAdvance()) bus.push_back(*next);
+    }
+  };
+  std::size_t delivered = 0;
+  bool restarted = false;
+  while (!bus.empty()) {
+    const RobotSample sample = bus.front();
+    bus.pop_front();
+    if (agents[static_cast<std::size_t>(sample.robot)] == nullptr) continue;  // died unsent
+    log.push_back(sample);
+    deliver(sample);
+    if (!restarted && ++delivered == kill_after) {
+      agents[static_cast<std::size_t>(victim)].reset();  // SIGKILL
+      // The resume point: the victim's committed state `steps_back` steps before its latest.
+      std::vector<RobotSample> committed;
+      for (const RobotSample& s : log) {
+        if (s.robot == victim && s.stage == 0) committed.push_back(s);
+      }
+      ASSERT_FALSE(committed.empty());
+      const RobotSample resume =
+          committed[committed.size() - 1 - std::min<std::size_t>(steps_back, committed.size() - 1)];
+      auto fresh = std::make_unique<LockstepAgent>(L, victim);
+      bus.push_back(fresh->Resume(resume));
+      for (const RobotSample& s : log) {  // transient local: the peers' histories
+        if (s.robot != victim) fresh->Receive(s);
+      }
+      while (auto next = fresh->TryAdvance()) bus.push_back(*next);
+      agents[static_cast<std::size_t>(victim)] = std::move(fresh);
+      restarted = true;
+    }
+  }
+  ASSERT_TRUE(restarted);
+  for (auto& agent : agents) EXPECT_TRUE(agent->finished());
+  // The committed states of every robot, last value per step, against the central run.
+  scenario.integration.stop_when_converged = false;
+  scenario.integration.record_interval_s = scenario.integration.step_s;
+  const core::SimulationResult reference = core::Simulate(scenario);
+  const core::StateLayout layout(scenario);
+  std::size_t compared = 0;
+  for (const RobotSample& s : log) {
+    if (s.stage != 0) continue;
+    ASSERT_LT(s.step, reference.rows.size());
+    const core::StateVector& x = reference.rows[s.step].x;
+    if (layout.is_shadower(s.robot)) {
+      const int j = s.robot - layout.num_shadowees();
+      EXPECT_EQ(s.r, x[layout.r(j)]) << "robot " << s.robot << " step " << s.step;
+      EXPECT_EQ(s.theta, x[layout.theta(j)]) << "robot " << s.robot << " step " << s.step;
+    } else {
+      EXPECT_EQ(s.position.x(), x[layout.p(s.robot)]) << "robot " << s.robot << " step " << s.step;
+      EXPECT_EQ(s.position.y(), x[layout.p(s.robot) + 1]) << "robot " << s.robot;
+    }
+    ++compared;
+  }
+  EXPECT_GT(compared, reference.rows.size() * static_cast<std::size_t>(robots));
+}
+
+TEST(LockstepAgentRestart, ShadowerResumesFromItsLatestCommittedState) {
+  ExpectRestartIsInvisible(testing::PaperScenario2(), /*victim=*/1, 700, 0);
+}
+
+TEST(LockstepAgentRestart, ShadowerResumesFromAnOlderCommittedState) {
+  ExpectRestartIsInvisible(testing::PaperScenario2(), /*victim=*/1, 901, 40);
+}
+
+TEST(LockstepAgentRestart, ShadoweeResumesFromAnOlderCommittedState) {
+  ExpectRestartIsInvisible(testing::PaperScenario2(), /*victim=*/0, 1203, 17);
+}
+
+}  // namespace
+}  // namespace mocam::runtime
