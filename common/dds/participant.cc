@@ -151,6 +151,31 @@ void RestrictUdpTo(fdds::DomainParticipantQos* qos, const std::string& address) 
   }
 }
 
+// `lan` with initial peers: SIMPLE discovery by unicast instead of multicast. The participant
+// announces itself to its own address (the participants of its host) and to every peer; Fast
+// DDS expands each address without a port to the discovery ports of participant ids
+// 0 .. maxInitialPeersRange-1 (lan.xml). It listens for discovery on its own address only: an
+// explicit metatraffic unicast locator also keeps Fast DDS from adding the multicast one, and no
+// multicast locator is left anywhere.
+void UseUnicastDiscovery(fdds::DomainParticipantQos* qos, const std::string& own,
+                         const std::vector<std::string>& peers) {
+  auto& builtin = qos->wire_protocol().builtin;
+  auto locator = [](const std::string& address) {
+    frtps::Locator_t l;
+    eprosima::fastrtps::rtps::IPLocator::setIPv4(l, address);
+    return l;
+  };
+  builtin.metatrafficMulticastLocatorList.clear();
+  builtin.metatrafficUnicastLocatorList.clear();
+  builtin.metatrafficUnicastLocatorList.push_back(locator(own));
+  builtin.initialPeersList.clear();
+  builtin.initialPeersList.push_back(locator(own));
+  for (const std::string& peer : peers) {
+    if (peer != own) builtin.initialPeersList.push_back(locator(peer));  // one list for all hosts
+  }
+  qos->wire_protocol().default_multicast_locator_list.clear();
+}
+
 }  // namespace
 
 std::vector<std::string> ConfinementViolations(const fdds::DomainParticipantQos& qos) {
@@ -229,9 +254,12 @@ fdds::DomainParticipantQos ParticipantQosFor(const ResolvedParticipantOptions& o
   switch (options.profile) {
     case Profile::kLocal:
       break;
-    case Profile::kLan:
-      RestrictUdpTo(&qos, InterfaceIPv4(options.interface));
+    case Profile::kLan: {
+      const std::string own = InterfaceIPv4(options.interface);
+      RestrictUdpTo(&qos, own);
+      if (!options.peers.empty()) UseUnicastDiscovery(&qos, own, options.peers);
       break;
+    }
     case Profile::kDiscoveryServer: {
       auto& servers = qos.wire_protocol().builtin.discovery_config.m_DiscoveryServers;
       servers.clear();

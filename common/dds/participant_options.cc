@@ -37,6 +37,49 @@ std::optional<Setting> FirstSet(const std::optional<std::string>& option, const 
   return std::nullopt;
 }
 
+// One field of a dotted quad: 1..3 decimal digits, 0..255, no leading zero ("010" is octal to
+// inet_aton and ambiguous); nullopt otherwise.
+std::optional<int> ParseOctet(std::string_view field) {
+  if (field.size() > 1 && field[0] == '0') return std::nullopt;
+  if (field.size() > 3) return std::nullopt;
+  return ParseBoundedInt(field, 0, 255);
+}
+
+// Why `entry` is not a usable unicast initial peer; empty if it is.
+std::string InitialPeerProblem(std::string_view entry) {
+  if (entry.find(':') != std::string_view::npos) {
+    return "give the address only, without a port: the discovery ports follow from the domain "
+           "id";
+  }
+  int octets[4] = {0, 0, 0, 0};
+  std::size_t start = 0;
+  for (int i = 0; i < 4; ++i) {
+    const std::size_t dot = entry.find('.', start);
+    const bool last = i == 3;
+    if (last != (dot == std::string_view::npos)) {
+      return "not a dotted-quad IPv4 address (host names are not resolved)";
+    }
+    const std::size_t end = last ? entry.size() : dot;
+    auto octet = ParseOctet(entry.substr(start, end - start));
+    if (!octet) {
+      return "not a dotted-quad IPv4 address: each of the four fields must be a decimal number "
+             "0..255 without leading zeros (host names are not resolved)";
+    }
+    octets[i] = *octet;
+    start = end + 1;
+  }
+  if (octets[0] == 0) return "0.0.0.0/8 is not a host address";
+  if (octets[0] == 127) {
+    return "a loopback address is this host, not a peer; participants of this host are found "
+           "through the interface's own address (or use profile local)";
+  }
+  if (octets[0] >= 224 && octets[0] <= 239) {
+    return "a multicast address; without MOCAM_DDS_PEERS the lan profile discovers by multicast";
+  }
+  if (octets[0] >= 240) return "a reserved or broadcast address, not a host address";
+  return "";
+}
+
 }  // namespace
 
 std::string_view ToString(Profile profile) {
@@ -102,6 +145,34 @@ std::vector<DiscoveryServerAddress> ParseDiscoveryServers(std::string_view text)
   return servers;
 }
 
+std::vector<std::string> ParseInitialPeers(std::string_view text) {
+  std::vector<std::string> peers;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    std::size_t end = text.find(';', start);
+    if (end == std::string_view::npos) end = text.size();
+    const std::string_view entry = text.substr(start, end - start);
+    if (entry.empty()) {
+      throw DdsConfigError("initial peer list " + Quote(text) +
+                           " has an empty entry; expected ADDR[;ADDR...] (IPv4 addresses)");
+    }
+    if (const std::string problem = InitialPeerProblem(entry); !problem.empty()) {
+      throw DdsConfigError("initial peer " + Quote(entry) + ": " + problem);
+    }
+    for (const std::string& seen : peers) {
+      if (seen == entry) throw DdsConfigError("initial peer " + Quote(entry) + " is listed twice");
+    }
+    peers.emplace_back(entry);
+    if (peers.size() > kMaxInitialPeers) {
+      throw DdsConfigError("initial peer list " + Quote(text) + " has more than " +
+                           std::to_string(kMaxInitialPeers) +
+                           " entries; use profile discovery-server for large teams");
+    }
+    start = end + 1;
+  }
+  return peers;
+}
+
 ResolvedParticipantOptions ResolveParticipantOptions(const ParticipantOptions& options,
                                                      const EnvLookup& env) {
   ResolvedParticipantOptions r;
@@ -145,6 +216,9 @@ ResolvedParticipantOptions ResolveParticipantOptions(const ParticipantOptions& o
                         {"MOCAM_DISCOVERY_SERVER", "ROS_DISCOVERY_SERVER"})) {
     r.discovery_server = s->value;
   }
+  std::optional<std::string> peers_option;
+  if (!options.peers.empty()) peers_option = options.peers;
+  const std::optional<Setting> peers = FirstSet(peers_option, "peers", env, {"MOCAM_DDS_PEERS"});
 
   switch (r.profile) {
     case Profile::kLocal:
@@ -173,6 +247,22 @@ ResolvedParticipantOptions ResolveParticipantOptions(const ParticipantOptions& o
       }
       ParseDiscoveryServers(r.discovery_server);  // throws on a bad list
       break;
+  }
+  if (peers) {
+    // Only lan discovers by announcements a peer list can redirect; local is loopback by
+    // construction and a discovery-server client knows only its servers. Refusing (rather than
+    // ignoring) keeps a stale export from silently meaning something else.
+    if (r.profile != Profile::kLan) {
+      throw DdsConfigError(peers->origin + "=" + Quote(peers->value) +
+                           " is only used by profile lan (unicast discovery across hosts), "
+                           "not by " +
+                           std::string(ToString(r.profile)) + "; unset it");
+    }
+    try {
+      r.peers = ParseInitialPeers(peers->value);
+    } catch (const DdsConfigError& e) {
+      throw DdsConfigError(peers->origin + ": " + e.what());
+    }
   }
   if (r.profile == Profile::kLan && r.interface.empty()) {
     throw DdsConfigError(

@@ -14,6 +14,9 @@
 /// | ROS_DOMAIN_ID           | used when MOCAM_DOMAIN_ID is unset                   | 0       |
 /// | MOCAM_DDS_INTERFACE     | network interface for `lan` (and `discovery-server`) |         |
 /// | MOCAM_DISCOVERY_SERVER  | `HOST:PORT[;HOST:PORT...]` for `discovery-server`    |         |
+/// | MOCAM_DDS_PEERS         | `lan` only: `ADDR[;ADDR...]`, IPv4 addresses of the  | (none:  |
+/// |                         | other hosts; discovery by unicast to them instead of | multi-  |
+/// |                         | multicast (networks that do not pass multicast)      | cast)   |
 /// | ROS_DISCOVERY_SERVER    | used when MOCAM_DISCOVERY_SERVER is unset; refused   |         |
 /// |                         | with `local`/`lan` (Fast DDS would silently turn the |         |
 /// |                         | participant into a client of that server)            |         |
@@ -22,6 +25,7 @@
 ///
 /// A bad value is a DdsConfigError naming the variable (or option), the value and the rule.
 
+#include <cstddef>
 #include <functional>
 #include <optional>
 #include <stdexcept>
@@ -69,6 +73,10 @@ struct ParticipantOptions {
   std::string interface;
   /// `discovery-server`: "HOST:PORT[;HOST:PORT...]"; entry i is the server started with `-i i`.
   std::string discovery_server;
+  /// `lan` only: "ADDR[;ADDR...]", the IPv4 addresses of the other hosts (ParseInitialPeers).
+  /// Set, the participant discovers by unicast to these hosts (and its own address, for the
+  /// participants of its own host) instead of by multicast. Empty: multicast.
+  std::string peers;
   /// The participant name, normally ParticipantName(identity) ("mocam/agent/r1"). Required.
   std::string name;
 };
@@ -79,6 +87,8 @@ struct ResolvedParticipantOptions {
   int domain_id = kDefaultDomainId;
   std::string interface;
   std::string discovery_server;
+  /// `lan`: the validated unicast initial peers (empty: multicast discovery).
+  std::vector<std::string> peers;
   std::string name;
   /// Directory with `<profile>.xml` overriding the built-in profiles; empty = built in.
   std::string profiles_dir;
@@ -104,5 +114,19 @@ struct DiscoveryServerAddress {
 /// Parses "HOST:PORT[;HOST:PORT...]" (an empty entry keeps its position, as in
 /// ROS_DISCOVERY_SERVER: ";127.0.0.1:11812" is server 1). Throws DdsConfigError.
 std::vector<DiscoveryServerAddress> ParseDiscoveryServers(std::string_view text);
+
+/// Most unicast initial peers a `lan` participant accepts. Each peer costs one announcement per
+/// participant id of maxInitialPeersRange (lan.xml) per announcement period.
+inline constexpr std::size_t kMaxInitialPeers = 64;
+
+/// Parses the unicast initial peers "ADDR[;ADDR...]" of the `lan` profile. Each entry must be a
+/// dotted-quad IPv4 unicast address written canonically (four decimal fields 0..255 without
+/// leading zeros, which inet_aton would read as octal), not 0.0.0.0/8, not loopback (peers are
+/// other hosts; use profile local on one host), not multicast or reserved (224.0.0.0 and up).
+/// No ports: the discovery ports follow from the domain id (RTPS port formula), and Fast DDS
+/// tries the participant ids 0 .. maxInitialPeersRange-1 of each peer. No host names (no DNS at
+/// start-up), no empty entries, no duplicates, at most kMaxInitialPeers. Throws DdsConfigError
+/// naming the entry and the rule.
+std::vector<std::string> ParseInitialPeers(std::string_view text);
 
 }  // namespace mocam::dds

@@ -14,7 +14,10 @@
 
   Start a server confined to this host with the profile below:
     fast-discovery-server -x deploy/profiles/discovery-server.xml@mocam.discovery_server.host -i 0
-  (it listens on 127.0.0.1:11811; for a LAN server use `fastdds discovery -i 0 -l ADDRESS -p PORT`).
+  (it listens on 127.0.0.1:11811). For a LAN server, `fastdds discovery -i 0 -l ADDRESS -p PORT`
+  needs a profile whitelisting ADDRESS as well (-x): without one, Fast DDS 2.9.1's server used
+  every interface plus shared memory, and across network namespaces no client ever matched
+  (docs/TESTBED.md; deploy/netns/run_across.sh writes such a profile).
 -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>

@@ -8,7 +8,17 @@
     descriptor has no interfaceWhiteList here ON PURPOSE: common/dds/participant.cc refuses to
     use this profile without ParticipantOptions::interface (or MOCAM_DDS_INTERFACE) and sets the
     whitelist to that interface's IPv4 address, so traffic leaves on that interface only.
-  * Participant lease 3 s, announced every 1 s (see local.xml).
+  * Participant lease 3 s, announced every 1 s (see local.xml). The announcement period is
+    also what bounds a missed discovery reply across hosts (DDS_NOTES: a late starter sometimes
+    matches only at the peer's next periodic announcement): ~1 s at worst instead of the
+    Fast DDS default 3 s. docs/TESTBED.md has the figures measured across network namespaces.
+  * Unicast instead of multicast (networks that do not pass multicast): set
+    ParticipantOptions::peers or MOCAM_DDS_PEERS="ADDR;ADDR..." (IPv4 addresses of the other
+    hosts). participant.cc then announces to the interface's own address and to each peer,
+    listens for discovery on the own address only and removes every multicast locator. Fast
+    DDS tries the participant ids 0 .. maxInitialPeersRange-1 of each address (default 4;
+    16 here, so that up to 16 mocam processes per host are found); the range is not used by
+    multicast discovery.
 
   Never use this profile on a machine whose named interface must not carry DDS traffic.
 -->
@@ -18,6 +28,13 @@
       <transport_descriptor>
         <transport_id>mocam.lan.udp</transport_id>
         <type>UDPv4</type>
+        <!-- 4 MiB socket buffers (the default is the system's, 208 KiB): across hosts every
+             state sample travels over UDP, and on a loaded host a recorder's or coordinator's
+             socket overflowed (RcvbufErrors) faster than reliability repaired it. The kernel
+             caps the size at net.core.{r,w}mem_max (4 MiB on Debian 12). -->
+        <sendBufferSize>4194304</sendBufferSize>
+        <receiveBufferSize>4194304</receiveBufferSize>
+        <maxInitialPeersRange>16</maxInitialPeersRange>
       </transport_descriptor>
       <transport_descriptor>
         <transport_id>mocam.lan.shm</transport_id>

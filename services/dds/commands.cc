@@ -45,10 +45,16 @@ std::function<int()> SetupCoordinator(CLI::App& app) {
   auto lost = std::make_shared<int>(30);
   app.add_option("--lost-timeout", *lost, "seconds a robot may stay silent before the run stops")
       ->check(CLI::Range(1, 3600));
+  auto adopt = std::make_shared<int>(5000);
+  app.add_option("--adopt-wait-ms", *adopt,
+                 "milliseconds to listen for a run of this scenario under way, which a restarted "
+                 "coordinator takes over instead of starting a new one (0: never)")
+      ->check(CLI::Range(0, 60000));
   services::AddDdsOptions(app, &o->dds);
-  return [o, ready, lost] {
+  return [o, ready, lost, adopt] {
     o->ready_timeout = std::chrono::seconds(*ready);
     o->lost_timeout = std::chrono::seconds(*lost);
+    o->adopt_wait = std::chrono::milliseconds(*adopt);
     return Guarded([&] { return services::RunCoordinator(*o); });
   };
 }

@@ -58,13 +58,46 @@ dds::RunSettings MakeRunSettings(const CoordinatorOptions& o, const core::Scenar
   return run;
 }
 
+/// A restarted coordinator takes over the run its predecessor started: if, within `wait`, an
+/// agent of one of this scenario's robots reports it is running (or holding) in a run, that
+/// run's id; nullopt otherwise (a new run). The other settings come from the same command line
+/// as before. Ends early once every robot's agent has reported a status and none is running.
+std::optional<std::uint64_t> FindRunUnderWay(const std::shared_ptr<dds::Participant>& participant,
+                                             const core::Scenario& scenario,
+                                             std::chrono::milliseconds wait) {
+  Inbox inbox;
+  ControlReaders status(participant, &inbox, false, false, /*status=*/true);
+  std::set<std::string> agents;
+  for (const std::string& id : RobotIds(scenario)) agents.insert(dds::AgentParticipantName(id));
+  std::set<std::string> heard;  // agents whose status arrived, none of them running
+  const Clock::time_point deadline = Clock::now() + wait;
+  std::vector<InboxEvent> events;
+  while (Clock::now() < deadline && !StopRequested() && heard.size() < agents.size()) {
+    inbox.WaitAndDrain(std::min(deadline, Clock::now() + milliseconds(50)), &events);
+    for (const InboxEvent& e : events) {
+      const auto* s = std::get_if<msg::ProcessStatus>(&e);
+      if (s == nullptr || agents.count(s->process_name().to_string()) == 0) continue;
+      if ((s->state() == msg::PROCESS_RUNNING || s->state() == msg::PROCESS_HOLDING) &&
+          s->run_id() != 0) {
+        return s->run_id();
+      }
+      heard.insert(s->process_name().to_string());
+    }
+    events.clear();
+  }
+  return std::nullopt;
+}
+
 class Coordinator {
  public:
-  Coordinator(const CoordinatorOptions& options, dds::ScenarioAndRun run)
+  /// `adopted`: the run was under way when this process started (a restarted coordinator): no
+  /// ready check and no START, the agents are running.
+  Coordinator(const CoordinatorOptions& options, std::shared_ptr<dds::Participant> participant,
+              dds::ScenarioAndRun run, bool adopted)
       : options_(options),
         run_(std::move(run)),
-        participant_(MakeParticipant(
-            options.dds, dds::ParticipantName({dds::ProcessRole::kCoordinator, "", ""}))),
+        adopted_(adopted),
+        participant_(std::move(participant)),
         status_(participant_, dds::ProcessRole::kCoordinator, ""),
         scenario_writer_(participant_, std::string(dds::kScenarioTopic), dds::ScenarioQos().writer),
         control_writer_(participant_, std::string(dds::kRunControlTopic),
@@ -90,11 +123,17 @@ class Coordinator {
     Log("published scenario " + run_.scenario.name + " (run " + std::to_string(run_.run.run_id) +
         ", " + dds::ToString(run_.run.mode) + "), waiting for " + std::to_string(expected_.size()) +
         " processes");
-    if (!WaitReady()) return 1;
-    Command(msg::COMMAND_START, 0.0, 0, "");
-    start_ = Clock::now();
-    started_ = true;
-    Log("all ready; start");
+    if (adopted_) {
+      Log("adopted run " + std::to_string(run_.run.run_id) + " under way; watching it");
+      start_ = Clock::now();
+      started_ = true;
+    } else {
+      if (!WaitReady()) return 1;
+      Command(msg::COMMAND_START, 0.0, 0, "");
+      start_ = Clock::now();
+      started_ = true;
+      Log("all ready; start");
+    }
     const int status = Watch();
     if (options_.expect_recorder && status != 2) WaitForRecorder();
     status_.Publish(msg::PROCESS_DONE, end_reason_);
@@ -266,6 +305,7 @@ class Coordinator {
 
   const CoordinatorOptions& options_;
   dds::ScenarioAndRun run_;
+  const bool adopted_;
   std::shared_ptr<dds::Participant> participant_;
   Inbox inbox_;
   StatusWriter status_;
@@ -294,7 +334,12 @@ int RunCoordinator(const CoordinatorOptions& options) {
   run.scenario = core::LoadScenarioFile(options.scenario_file);  // ScenarioError → exit 2
   run.run = MakeRunSettings(options, run.scenario);
   InstallStopSignals();
-  Coordinator coordinator(options, std::move(run));
+  auto participant = MakeParticipant(
+      options.dds, dds::ParticipantName({dds::ProcessRole::kCoordinator, "", ""}));
+  const std::optional<std::uint64_t> under_way =
+      FindRunUnderWay(participant, run.scenario, options.adopt_wait);
+  if (under_way) run.run.run_id = *under_way;
+  Coordinator coordinator(options, std::move(participant), std::move(run), under_way.has_value());
   return coordinator.Run();
 }
 

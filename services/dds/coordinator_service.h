@@ -26,6 +26,8 @@ struct CoordinatorOptions {
   std::optional<int> stale_timeout_ms;     ///< a robot silent this long is stale
   bool expect_recorder = true;             ///< wait for the recorder's ready and its files
   std::chrono::seconds ready_timeout{60};  ///< give up when not everyone is ready by then
+  /// How long a starting coordinator listens for a run under way to adopt (a restart).
+  std::chrono::milliseconds adopt_wait{5000};
   std::chrono::seconds lost_timeout{30};   ///< stop the run when a robot stays silent this long
 };
 

@@ -6,13 +6,17 @@ add_library(mocam_dds_test_support STATIC dds_test_support.cc)
 target_link_libraries(mocam_dds_test_support PUBLIC mocam_dds GTest::gtest PRIVATE mocam_warnings)
 
 # No DDS at all (not even the generated types).
-foreach(name identity_test participant_options_test sender_registry_test state_filter_test
-             topics_test)
+foreach(name identity_test initial_peers_test participant_options_test sender_registry_test
+             state_filter_test topics_test)
   mocam_add_test(${name} SOURCES ${name}.cc LIBS mocam_dds_logic LABELS unit)
 endforeach()
 
 # Generated types and CDR, but no participant.
 mocam_add_test(conversions_test SOURCES conversions_test.cc LIBS mocam_dds_test_support
+               LABELS unit)
+
+# Participant QoS only (profiles loaded, no participant created).
+mocam_add_test(lan_peers_qos_test SOURCES lan_peers_qos_test.cc LIBS mocam_dds_test_support
                LABELS unit)
 
 # Participants on loopback.

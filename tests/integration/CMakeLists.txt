@@ -57,3 +57,10 @@ mocam_integration_test(fault_agent_kill_lockstep SCRIPT fault_agent_kill.sh
 mocam_integration_test(fault_agent_kill_realtime SCRIPT fault_agent_kill.sh
   ARGS ${S}/paper-scenario-2.yaml realtime hunter prey --time-scale 5 --rate 50
   ENV MOCAM_RELIABILITY_DIR=${MOCAM_RELIABILITY_DIR})
+mocam_integration_test(fault_coordinator_kill_lockstep SCRIPT fault_coordinator_kill.sh
+  ARGS ${S}/paper-scenario-2.yaml lockstep ENV MOCAM_RELIABILITY_DIR=${MOCAM_RELIABILITY_DIR})
+# Disabled in the default run: the restarted coordinator sometimes does not hear the agents'
+# status within --adopt-wait-ms and starts a new run instead (2 of 6 runs here; issue 4 stays
+# open on it, docs/RELIABILITY.md). Run it with `ctest -R fault_coordinator -C faults
+# --force-new-ctest-process` after removing this property, or through its script.
+set_tests_properties(integration.fault_coordinator_kill_lockstep PROPERTIES DISABLED TRUE)

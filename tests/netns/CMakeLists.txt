@@ -1,0 +1,31 @@
+# Multi-host tests: every test makes its own network-namespace test bed (deploy/netns/testbed.sh,
+# docs/TESTBED.md), runs processes on its hosts and removes it again. They need root and
+# `ip netns`; without them they exit 77 and ctest reports them skipped. RUN_SERIAL: each runs a
+# lock-step scenario that needs the 2 cores. DDS traffic stays inside the test bed's namespaces,
+# which have no route off the machine; the domains are this suite's own (200..209), although a
+# test bed cannot see any other participant anyway.
+if(NOT TARGET mocam_services OR NOT TARGET mocam_trace_compare)
+  return()
+endif()
+
+set(MOCAM_NETNS_DOMAIN 200)
+# mocam_netns_test(NAME SCRIPT ARGS...)
+function(mocam_netns_test name script)
+  add_test(NAME netns.${name}
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/${script} ${ARGN}
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(netns.${name} PROPERTIES
+    LABELS "integration;netns" RUN_SERIAL TRUE TIMEOUT 600 SKIP_RETURN_CODE 77
+    ENVIRONMENT "MOCAM=$<TARGET_FILE:mocam>;MOCAM_TRACE_COMPARE=$<TARGET_FILE:mocam_trace_compare>;MOCAM_DOMAIN_ID=${MOCAM_NETNS_DOMAIN}")
+  math(EXPR next "${MOCAM_NETNS_DOMAIN} + 1")
+  set(MOCAM_NETNS_DOMAIN ${next} PARENT_SCOPE)
+endfunction()
+
+# Needs neither root nor namespaces: a bad placement is refused before anything starts.
+mocam_netns_test(placement_errors placement_errors.sh)
+# Discovery across three hosts (issue 4, section 2); each run equals `mocam simulate` to 1e-9.
+mocam_netns_test(discovery_multicast discovery.sh multicast)
+mocam_netns_test(discovery_peers discovery.sh peers)
+mocam_netns_test(discovery_server discovery.sh server)
+# Interrupted and failing runs leave no namespace, link, process or state behind.
+mocam_netns_test(teardown teardown.sh)

@@ -1,0 +1,41 @@
+# shellcheck shell=bash disable=SC2034  # sourced; the variables are for the tests
+# Helpers of the network-namespace tests (sourced). A test needs root, `ip netns`, nsenter and
+# unshare; without them it is skipped with exit status 77 (SKIP_RETURN_CODE in CMakeLists.txt)
+# and says why. Every test bed is removed by run_across.sh / testbed.sh themselves, also on
+# failure; this file removes its own work directory.
+set -euo pipefail
+
+: "${MOCAM:?path of the mocam binary}"
+: "${MOCAM_DOMAIN_ID:?a DDS domain of this test}"
+NETNS_HERE=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
+ROOT=$(cd "$NETNS_HERE/../.." && pwd)
+TESTBED=$ROOT/deploy/netns/testbed.sh
+RUN_ACROSS=$ROOT/deploy/netns/run_across.sh
+SCENARIOS=$ROOT/deploy/scenarios
+export MOCAM
+
+skip() { echo "SKIPPED: $*"; exit 77; }
+fail() { echo "FAIL: $*" >&2; exit 1; }
+
+# require_testbed: skips unless network namespaces can be made here.
+require_testbed() {
+  ((EUID == 0)) || skip "needs root to make network namespaces (run ctest as root)"
+  command -v ip >/dev/null || skip "no ip command (iproute2)"
+  ip netns list >/dev/null 2>&1 || skip "'ip netns' is not available"
+  command -v nsenter >/dev/null && command -v unshare >/dev/null ||
+    skip "needs nsenter and unshare (util-linux)"
+  # A namespace of our own, at once removed: can this kernel and container make one?
+  local probe=mocam-probe$$
+  ip netns add "$probe" 2>/dev/null || skip "cannot create a network namespace here"
+  ip netns del "$probe"
+}
+
+WORK=$(mktemp -d "${TMPDIR:-/tmp}/mocam-netns.XXXXXX")
+netns_cleanup() {
+  local status=$?
+  [[ ${KEEP_WORK:-0} == 1 ]] && echo "kept $WORK" >&2 || rm -rf "$WORK"
+  exit $status
+}
+trap netns_cleanup EXIT
+trap 'exit 130' INT
+trap 'exit 143' TERM
