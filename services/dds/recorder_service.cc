@@ -189,10 +189,20 @@ class Recorder {
     if (last) finished_ = true;
   }
 
-  /// Real time: no row while a robot's state is stale; the interval is a gap of the summary.
+  /// Real time: no row while a robot's state is stale, or older than three of its control
+  /// periods (a row would extrapolate it further than that from its last velocity: a killed
+  /// robot before its loss is detected, a starved one); the interval is a gap of the summary.
   void TrackGaps(Clock::time_point now) {
     if (!last_row_t_) return;  // not recording yet
-    std::vector<std::string> stale = observer_.filter().StaleRobots(now);
+    const auto fresh_for_a_row = std::chrono::duration_cast<Clock::duration>(
+        std::chrono::duration<double>(3.0 / run_.run.control_rate_hz));
+    std::vector<std::string> stale;
+    for (const std::string& id : RobotIds(scenario_)) {
+      const auto last = observer_.filter().LastFresh(id);
+      if (observer_.filter().IsStale(id, now) || !last || now - *last > fresh_for_a_row) {
+        stale.push_back(id);
+      }
+    }
     if (!stale.empty() && !gap_open_) {
       gap_open_ = true;
       gaps_.push_back({*last_row_t_, *last_row_t_, stale});

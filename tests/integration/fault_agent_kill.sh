@@ -37,28 +37,5 @@ figure down_ms "$(ms_between "$KILLED_AT" "$restarted_at")"
 figure recover_ms_after_restart "$(ms_between "$restarted_at" "$t_back")"
 grep -h "resuming from step" "$WORK/agent_${victim}_restarted.log"
 
-wait_for coordinator 300
-coordinator_status=$STATUS
-wait_for recorder 60
-recorder_status=$STATUS
-for id in $(robot_ids "$scenario"); do
-  name="agent_$id"; [[ $id == "$victim" ]] && name="agent_${victim}_restarted"
-  wait_for "$name" 30
-  ((STATUS == 0)) || fail "$name exited with $STATUS"
-done
-((coordinator_status == 0)) || fail "coordinator exited with $coordinator_status"
-((recorder_status == 0)) || fail "recorder exited with $recorder_status"
-grep -q '"converged": true' "$WORK/run/summary.json" || fail "summary: not converged"
-figure converged yes
-if [[ $mode == lockstep ]]; then
-  "$MOCAM" simulate "$scenario" --out "$WORK/sim" --no-plot --quiet >/dev/null
-  "$MOCAM_TRACE_COMPARE" "$WORK/run/trace.csv" "$WORK/sim/trace.csv" --tolerance 1e-9 ||
-    fail "the trace after the restart differs from mocam simulate"
-  figure trace_equals_simulate yes
-else
-  grep -E '"(L_monotone|max_L_increase)"' "$WORK/run/summary.json"
-  grep -q '"L_monotone": true' "$WORK/run/summary.json" ||
-    fail "L rose by more than the tolerance x max(1, L)"
-  figure L_monotone yes
-fi
+finish_faulted_run "$scenario" "$mode" coordinator "$victim=agent_${victim}_restarted"
 echo "PASS"

@@ -27,22 +27,5 @@ t_adopted=$(wait_log_time coordinator_restarted "adopted run" 30)
 figure down_ms "$(ms_between "$KILLED_AT" "$restarted_at")"
 figure adopt_ms_after_restart "$(ms_between "$restarted_at" "$t_adopted")"
 
-wait_for coordinator_restarted 300
-coordinator_status=$STATUS
-wait_for recorder 60
-recorder_status=$STATUS
-for id in $(robot_ids "$scenario"); do
-  wait_for "agent_$id" 30
-  ((STATUS == 0)) || fail "agent $id exited with $STATUS"
-done
-((coordinator_status == 0)) || fail "the restarted coordinator exited with $coordinator_status"
-((recorder_status == 0)) || fail "recorder exited with $recorder_status"
-grep -q '"converged": true' "$WORK/run/summary.json" || fail "summary: not converged"
-figure converged yes
-if [[ $mode == lockstep ]]; then
-  "$MOCAM" simulate "$scenario" --out "$WORK/sim" --no-plot --quiet >/dev/null
-  "$MOCAM_TRACE_COMPARE" "$WORK/run/trace.csv" "$WORK/sim/trace.csv" --tolerance 1e-9 ||
-    fail "the trace differs from mocam simulate"
-  figure trace_equals_simulate yes
-fi
+finish_faulted_run "$scenario" "$mode" coordinator_restarted
 echo "PASS"

@@ -97,12 +97,42 @@ wait_for() {
 }
 
 # wait_log NAME PATTERN SECONDS: waits until NAME's log matches PATTERN.
-wait_log() {
-  local deadline=$((SECONDS + $3))
-  until grep -qE "$2" "$WORK/$1.log" 2>/dev/null; do
-    ((SECONDS < deadline)) || fail "no '$2' in $1's log after $3 s"
-    sleep 0.1
+wait_log() { wait_log_time "$@" >/dev/null; }
+
+# finish_faulted_run SCENARIO MODE COORDINATOR [ROBOT=PROCESS...]: the end of a fault test. Waits
+# for process COORDINATOR, the recorder and every robot's agent (`agent_<id>`, or PROCESS for
+# a ROBOT whose agent was restarted under another name); each must exit 0 and the run converge.
+# Lock-step: the trace equals `mocam simulate` to 1e-9; real time: L non-increasing within
+# the recorder's tolerance. Records the figures.
+finish_faulted_run() {
+  local scenario=$1 mode=$2 coordinator=$3; shift 3
+  local -A renamed=()
+  local pair; for pair in "$@"; do renamed[${pair%%=*}]=${pair#*=}; done
+  wait_for "$coordinator" 300
+  local coordinator_status=$STATUS
+  wait_for recorder 60
+  local recorder_status=$STATUS
+  local id name
+  for id in $(robot_ids "$scenario"); do
+    name=${renamed[$id]:-agent_$id}
+    wait_for "$name" 30
+    ((STATUS == 0)) || fail "$name exited with $STATUS"
   done
+  ((coordinator_status == 0)) || fail "$coordinator exited with $coordinator_status"
+  ((recorder_status == 0)) || fail "recorder exited with $recorder_status"
+  grep -q '"converged": true' "$WORK/run/summary.json" || fail "summary: not converged"
+  figure converged yes
+  if [[ $mode == lockstep ]]; then
+    "$MOCAM" simulate "$scenario" --out "$WORK/sim" --no-plot --quiet >/dev/null
+    "$MOCAM_TRACE_COMPARE" "$WORK/run/trace.csv" "$WORK/sim/trace.csv" --tolerance 1e-9 ||
+      fail "the trace differs from mocam simulate"
+    figure trace_equals_simulate yes
+  else
+    grep -E '"(L_monotone|max_L_increase|gaps)"' "$WORK/run/summary.json"
+    grep -q '"L_monotone": true' "$WORK/run/summary.json" ||
+      fail "L rose by more than the tolerance x max(1, L)"
+    figure L_monotone yes
+  fi
 }
 
 cleanup() {
