@@ -96,6 +96,9 @@ Admission StateFilter::Admit(const RobotStateSample& sample, const SampleOrigin&
                            track.source->incarnation == sample.incarnation;
   if (same_source) {
     if (sample.sequence_number <= track.last_sequence) return Reject(RejectCause::kOutOfOrder);
+    // The writer speaks again after its loss was reported (a cut link that came back, a
+    // starved process): it is alive, and still this robot's source.
+    track.lost = false;
   } else {
     // Only a lost writer can be replaced: a silent but alive one (a robot waiting in
     // lock-step) keeps its robot, so no impostor or duplicate process takes over by waiting.

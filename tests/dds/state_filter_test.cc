@@ -181,6 +181,20 @@ TEST_F(StateFilterTest, RestartedAgentTakesOverOnceTheOldWriterIsLost) {
             RejectCause::kForeignIncarnation);
 }
 
+TEST_F(StateFilterTest, LostWriterThatSpeaksAgainIsFreshAgain) {
+  // A cut link that comes back: liveliness was lost, then the same writer publishes again.
+  EXPECT_TRUE(RunAdmit(State("p1", 100, 1), milliseconds(0), WriterGuid(1)).accepted());
+  filter_.OnWriterLost(WriterGuid(1));
+  EXPECT_TRUE(filter_.IsStale("p1", t0_ + milliseconds(1)));
+  const Admission back = RunAdmit(State("p1", 101, 1), milliseconds(2000), WriterGuid(1));
+  EXPECT_TRUE(back.accepted());
+  EXPECT_FALSE(back.new_source);
+  EXPECT_FALSE(filter_.IsStale("p1", t0_ + milliseconds(2001)));
+  // And it is still the bound source: another one is foreign.
+  EXPECT_EQ(RunAdmit(State("p1", 1, 2), milliseconds(2002), WriterGuid(2)).rejected,
+            RejectCause::kForeignIncarnation);
+}
+
 TEST_F(StateFilterTest, SilentButAliveSourceIsNotReplaced) {
   // A robot waiting in lock-step is silent but alive: an impostor (or a duplicate agent) must
   // not take its place however long the silence lasts; only a lost writer can be replaced.
