@@ -147,14 +147,14 @@ class Agent {
           rejoin_logged = true;
         }
         if (resume_ && readers_->AllMatched()) {
-          Log("resuming from step " + std::to_string(resume_->step) + ", t = " +
-              std::to_string(resume_->t_s) + " s");
+          Log("resuming from step " + std::to_string(resume_->step) +
+              ", t = " + std::to_string(resume_->t_s) + " s");
           return true;
         }
         if (Clock::now() - since > rejoin_timeout_) {
           Log("error: no resume point within " +
-              std::to_string(std::chrono::duration_cast<std::chrono::seconds>(rejoin_timeout_)
-                                 .count()) +
+              std::to_string(
+                  std::chrono::duration_cast<std::chrono::seconds>(rejoin_timeout_).count()) +
               " s");
           return false;
         }
@@ -175,7 +175,8 @@ class Agent {
 
   int RunLockstep() {
     lockstep_agent_ = std::make_unique<runtime::LockstepAgent>(L_, robot_);
-    bool unsent = !PublishStep(resume_ ? lockstep_agent_->Resume(*resume_) : lockstep_agent_->Start());
+    bool unsent =
+        !PublishStep(resume_ ? lockstep_agent_->Resume(*resume_) : lockstep_agent_->Start());
     for (const runtime::RobotSample& s : early_) lockstep_agent_->Receive(s);
     early_.clear();
     status_->Publish(msg::PROCESS_RUNNING);
@@ -369,9 +370,9 @@ class Agent {
       why = "of another run";
     } else if (wire.robot_id != id_) {
       why = "for robot " + wire.robot_id;
-    } else if (!std::isfinite(wire.t) || !wire.position.allFinite() ||
-               !std::isfinite(wire.r) || !std::isfinite(wire.theta) ||
-               !wire.velocity.allFinite() || !wire.control.allFinite()) {
+    } else if (!std::isfinite(wire.t) || !wire.position.allFinite() || !std::isfinite(wire.r) ||
+               !std::isfinite(wire.theta) || !wire.velocity.allFinite() ||
+               !wire.control.allFinite()) {
       why = "not finite";
     } else if (lockstep_ && wire.stage != 0) {
       why = "not a committed state";

@@ -251,9 +251,8 @@ class Coordinator {
         Log("done: " + end_reason_ + ", final L = " + std::to_string(summary.final_L));
         return summary.converged ? 0 : 1;
       }
-      resume_.Serve(now, recorder_first_missing_, [&](const std::string& id) {
-        return !observer_.filter().IsStale(id, now);
-      });
+      resume_.Serve(now, recorder_first_missing_,
+                    [&](const std::string& id) { return !observer_.filter().IsStale(id, now); });
       // Robots gone silent: reported once, stopped after the lost timeout.
       for (const std::string& id : observer_.filter().StaleRobots(now)) {
         if (!observer_.filter().LastFresh(id)) continue;  // has not started publishing yet
@@ -334,8 +333,8 @@ int RunCoordinator(const CoordinatorOptions& options) {
   run.scenario = core::LoadScenarioFile(options.scenario_file);  // ScenarioError → exit 2
   run.run = MakeRunSettings(options, run.scenario);
   InstallStopSignals();
-  auto participant = MakeParticipant(
-      options.dds, dds::ParticipantName({dds::ProcessRole::kCoordinator, "", ""}));
+  auto participant =
+      MakeParticipant(options.dds, dds::ParticipantName({dds::ProcessRole::kCoordinator, "", ""}));
   const std::optional<std::uint64_t> under_way =
       FindRunUnderWay(participant, run.scenario, options.adopt_wait);
   if (under_way) run.run.run_id = *under_way;

@@ -146,7 +146,8 @@ class Recorder {
     static constexpr milliseconds kReportAfter{20};
     if (!recorded_ || (reported_ && *recorded_ <= *reported_)) return;
     const Clock::time_point now = Clock::now();
-    if (reported_ && *recorded_ < *reported_ + kReportEverySteps && now - reported_at_ < kReportAfter) {
+    if (reported_ && *recorded_ < *reported_ + kReportEverySteps &&
+        now - reported_at_ < kReportAfter) {
       return;
     }
     status_->Publish(msg::PROCESS_RUNNING, "", *recorded_, observer_.filter().rejected());

@@ -44,9 +44,9 @@ void ResumeServer::Serve(std::chrono::steady_clock::time_point now,
       if (const auto point = h->second.Choose(first_missing)) {
         auto& writer = writers_[id];
         if (!writer) {
-          writer = std::make_unique<StateWriter>(participant_, run_.scenario, robot,
-                                                 run_.run.run_id, dds::ResumeQos(), lockstep,
-                                                 dds::RobotResumeTopic(id));
+          writer =
+              std::make_unique<StateWriter>(participant_, run_.scenario, robot, run_.run.run_id,
+                                            dds::ResumeQos(), lockstep, dds::RobotResumeTopic(id));
         }
         if (writer->Publish(*point)) {
           if (lost.served++ == 0) {

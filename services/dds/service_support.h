@@ -7,10 +7,10 @@
 /// thread (where the admission filter and the control law run, single-threaded).
 
 #include <CLI/CLI.hpp>
+#include <atomic>
 #include <chrono>
 #include <condition_variable>
 #include <deque>
-#include <atomic>
 #include <map>
 #include <memory>
 #include <mutex>
