@@ -254,7 +254,14 @@ cmd_link() {
   check_bed "${1:-}"
   check_host "$1" "${2:-}"
   [[ ${3:-} == up || ${3:-} == down ]] || die "link: expected up or down, not '${3:-}'"
-  ip -n "$(ns_host "$1" "$2")" link set "$IFACE" "$3"
+  local ns; ns=$(ns_host "$1" "$2")
+  ip -n "$ns" link set "$IFACE" "$3"
+  # Taking the link down deletes every route through it. The kernel puts the subnet's route
+  # back with the link (it belongs to the address); the multicast route `up` added it does not,
+  # so it is restored here, and the host is again what `up` made (`check` passes).
+  if [[ $3 == up ]]; then
+    ip -n "$ns" route replace 224.0.0.0/4 dev "$IFACE"
+  fi
 }
 
 # check TAG: the test bed is what `up` made and has no way off the machine: every host has only

@@ -9,6 +9,8 @@ if(NOT TARGET mocam_services OR NOT TARGET mocam_trace_compare)
 endif()
 
 set(MOCAM_NETNS_DOMAIN 200)
+# Figures of the fault tests (figure in netns_lib.sh), as tests/integration's.
+set(MOCAM_RELIABILITY_DIR ${CMAKE_BINARY_DIR}/reliability)
 # mocam_netns_test(NAME SCRIPT ARGS...)
 function(mocam_netns_test name script)
   add_test(NAME netns.${name}
@@ -16,7 +18,7 @@ function(mocam_netns_test name script)
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(netns.${name} PROPERTIES
     LABELS "integration;netns" RUN_SERIAL TRUE TIMEOUT 600 SKIP_RETURN_CODE 77
-    ENVIRONMENT "MOCAM=$<TARGET_FILE:mocam>;MOCAM_TRACE_COMPARE=$<TARGET_FILE:mocam_trace_compare>;MOCAM_DOMAIN_ID=${MOCAM_NETNS_DOMAIN}")
+    ENVIRONMENT "MOCAM=$<TARGET_FILE:mocam>;MOCAM_TRACE_COMPARE=$<TARGET_FILE:mocam_trace_compare>;MOCAM_DOMAIN_ID=${MOCAM_NETNS_DOMAIN};MOCAM_RELIABILITY_DIR=${MOCAM_RELIABILITY_DIR}")
   math(EXPR next "${MOCAM_NETNS_DOMAIN} + 1")
   set(MOCAM_NETNS_DOMAIN ${next} PARENT_SCOPE)
 endfunction()
@@ -29,3 +31,7 @@ mocam_netns_test(discovery_peers discovery.sh peers)
 mocam_netns_test(discovery_server discovery.sh server)
 # Interrupted and failing runs leave no namespace, link, process or state behind.
 mocam_netns_test(teardown teardown.sh)
+# Faults across hosts (issue 4, section 3; docs/RELIABILITY.md): hunter's host (h3) loses its link
+# for 2 s mid-run of paper scenario 2; the same processes carry on once it is back.
+mocam_netns_test(fault_link_cut_lockstep link_cut.sh lockstep)
+mocam_netns_test(fault_link_cut_realtime link_cut.sh realtime --time-scale 5 --rate 50)

@@ -39,3 +39,25 @@ netns_cleanup() {
 trap netns_cleanup EXIT
 trap 'exit 130' INT
 trap 'exit 143' TERM
+
+# now_s: wall clock, seconds with ms (for the figures of the fault tests).
+now_s() { date +%s.%3N; }
+
+# ms_between T0 T1: milliseconds from T0 to T1 (now_s values).
+ms_between() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%d", (b - a) * 1000 }'; }
+
+# figure NAME VALUE: a measured figure of this test, printed and appended to
+# $MOCAM_RELIABILITY_DIR/<fault>.tsv when that variable is set, as tests/integration/lib.sh does
+# (FAULT_NAME, default the script's name; the first figure of a run replaces the last run's file).
+figure() {
+  echo "FIGURE $1 = $2"
+  if [[ -n ${MOCAM_RELIABILITY_DIR:-} ]]; then
+    local name=${FAULT_NAME:-$(basename "$0" .sh)}
+    mkdir -p "$MOCAM_RELIABILITY_DIR"
+    if [[ -z ${FIGURES_STARTED:-} ]]; then
+      rm -f "$MOCAM_RELIABILITY_DIR/$name.tsv"
+      FIGURES_STARTED=1
+    fi
+    printf '%s\t%s\t%s\n' "$name" "$1" "$2" >>"$MOCAM_RELIABILITY_DIR/$name.tsv"
+  fi
+}
