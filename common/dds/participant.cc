@@ -4,11 +4,13 @@
 #include <fastdds/rtps/attributes/ServerAttributes.h>
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
+#include <fastdds/rtps/transport/test_UDPv4TransportDescriptor.h>
 #include <fastrtps/utils/IPLocator.h>
 #include <ifaddrs.h>
 #include <netdb.h>
 #include <sys/socket.h>
 
+#include <cstdio>
 #include <cstring>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fstream>
@@ -16,6 +18,7 @@
 #include <sstream>
 
 #include "common/dds/embedded_profiles.h"
+#include "common/dds/participant_id.h"
 
 namespace mocam::dds {
 
@@ -176,6 +179,37 @@ void UseUnicastDiscovery(fdds::DomainParticipantQos* qos, const std::string& own
   qos->wire_protocol().default_multicast_locator_list.clear();
 }
 
+// Fault injection (MOCAM_DDS_DROP_PERCENT, local only): the participant's only transport becomes
+// Fast DDS's test UDPv4 transport, configured as the profile's UDPv4 transport (the same
+// interfaceWhiteList, 127.0.0.1, and initial-peers range) and dropping `percent` % of the RTPS
+// messages it sends (percentageOfMessagesToDrop: every kind of submessage, deterministically
+// one in 100/percent; the data-only option stalls reliable streams, DDS_NOTES.md). Shared
+// memory is removed, as traffic over it would bypass the loss; the builtin transports are off
+// in the profile and stay off.
+void UseLossyTransport(fdds::DomainParticipantQos* qos, int percent) {
+  std::shared_ptr<eprosima::fastdds::rtps::UDPv4TransportDescriptor> udp;
+  for (const auto& transport : qos->transport().user_transports) {
+    udp = std::dynamic_pointer_cast<eprosima::fastdds::rtps::UDPv4TransportDescriptor>(transport);
+    if (udp) break;
+  }
+  if (!udp) {
+    throw DdsConfigError(
+        "MOCAM_DDS_DROP_PERCENT: the local profile has no UDPv4 transport to replace with the "
+        "lossy test transport");
+  }
+  auto lossy = std::make_shared<eprosima::fastdds::rtps::test_UDPv4TransportDescriptor>();
+  lossy->interfaceWhiteList = udp->interfaceWhiteList;
+  lossy->maxInitialPeersRange = udp->maxInitialPeersRange;
+  lossy->maxMessageSize = udp->maxMessageSize;
+  lossy->sendBufferSize = udp->sendBufferSize;
+  lossy->receiveBufferSize = udp->receiveBufferSize;
+  lossy->TTL = udp->TTL;
+  lossy->percentageOfMessagesToDrop = static_cast<std::uint8_t>(percent);
+  qos->transport().user_transports.clear();
+  qos->transport().user_transports.push_back(lossy);
+  qos->transport().use_builtin_transports = false;
+}
+
 }  // namespace
 
 std::vector<std::string> ConfinementViolations(const fdds::DomainParticipantQos& qos) {
@@ -189,18 +223,31 @@ std::vector<std::string> ConfinementViolations(const fdds::DomainParticipantQos&
             transport)) {
       continue;
     }
-    auto udp =
-        std::dynamic_pointer_cast<eprosima::fastdds::rtps::UDPv4TransportDescriptor>(transport);
-    if (!udp) {
+    // UDPv4, or Fast DDS's test UDPv4 transport (fault injection: a UDPv4 transport that drops
+    // some of what it sends; it is not derived from UDPv4TransportDescriptor, but honours the
+    // same interfaceWhiteList).
+    const std::vector<std::string>* whitelist = nullptr;
+    const char* kind = "UDPv4";
+    if (auto udp = std::dynamic_pointer_cast<eprosima::fastdds::rtps::UDPv4TransportDescriptor>(
+            transport)) {
+      whitelist = &udp->interfaceWhiteList;
+    } else if (auto test = std::dynamic_pointer_cast<
+                   eprosima::fastdds::rtps::test_UDPv4TransportDescriptor>(transport)) {
+      whitelist = &test->interfaceWhiteList;
+      kind = "test UDPv4";
+    }
+    if (whitelist == nullptr) {
       v.push_back("a user transport is neither UDPv4 nor shared memory");
       continue;
     }
-    if (udp->interfaceWhiteList.empty()) {
-      v.push_back("the UDPv4 transport has no interfaceWhiteList (it would use every interface)");
+    if (whitelist->empty()) {
+      v.push_back(std::string("the ") + kind +
+                  " transport has no interfaceWhiteList (it would use every interface)");
     }
-    for (const auto& address : udp->interfaceWhiteList) {
+    for (const auto& address : *whitelist) {
       if (!IsLoopbackV4(address)) {
-        v.push_back("the UDPv4 interfaceWhiteList contains the non-loopback address " + address);
+        v.push_back(std::string("the ") + kind +
+                    " interfaceWhiteList contains the non-loopback address " + address);
       }
     }
   }
@@ -253,6 +300,7 @@ fdds::DomainParticipantQos ParticipantQosFor(const ResolvedParticipantOptions& o
 
   switch (options.profile) {
     case Profile::kLocal:
+      if (options.drop_percent) UseLossyTransport(&qos, *options.drop_percent);
       break;
     case Profile::kLan: {
       const std::string own = InterfaceIPv4(options.interface);
@@ -349,7 +397,19 @@ std::shared_ptr<Participant> Participant::Create(const ParticipantOptions& optio
   return Create(ResolveParticipantOptions(options));
 }
 
+namespace {
+/// Participant ids the local and lan profiles reach by their initial peers
+/// (maxInitialPeersRange 120 in deploy/profiles/local.xml).
+constexpr int kParticipantIdsPerHost = 120;
+/// Explicit ids tried before leaving the choice to Fast DDS.
+constexpr std::size_t kParticipantIdTries = 8;
+}  // namespace
+
 std::shared_ptr<Participant> Participant::Create(const ResolvedParticipantOptions& options) {
+  if (options.drop_percent && options.profile != Profile::kLocal) {
+    throw DdsConfigError("refusing to create DDS participant '" + options.name +
+                         "': message loss is injected with profile local only");
+  }
   fdds::DomainParticipantQos qos = ParticipantQosFor(options);
   if (options.profile == Profile::kLocal) {
     const std::vector<std::string> violations = ConfinementViolations(qos);
@@ -360,10 +420,27 @@ std::shared_ptr<Participant> Participant::Create(const ResolvedParticipantOption
       throw DdsConfigError(text);
     }
   }
+  if (options.drop_percent) {
+    // Fault injection is never silent: every process of a lossy run says so in its log.
+    std::fprintf(stderr,
+                 "mocam: DDS participant '%s' drops %d %% of the RTPS messages it sends "
+                 "(MOCAM_DDS_DROP_PERCENT; test UDPv4 transport on 127.0.0.1 only, no shared "
+                 "memory)\n",
+                 options.name.c_str(), *options.drop_percent);
+  }
   std::shared_ptr<Participant> p(new Participant(options));
-  p->participant_ = fdds::DomainParticipantFactory::get_instance()->create_participant(
-      static_cast<fdds::DomainId_t>(options.domain_id), qos, p->listener_.get(),
-      fdds::StatusMask::none());
+  // A participant id none of whose shared-memory ports exists, live or left by a killed
+  // process (participant_id.h); Fast DDS's own choice (-1) if every candidate fails.
+  std::vector<int> ids = ParticipantIdsWithoutShmPorts(options.domain_id, kParticipantIdsPerHost);
+  if (ids.size() > kParticipantIdTries) ids.resize(kParticipantIdTries);
+  ids.push_back(-1);
+  for (int id : ids) {
+    qos.wire_protocol().participant_id = id;
+    p->participant_ = fdds::DomainParticipantFactory::get_instance()->create_participant(
+        static_cast<fdds::DomainId_t>(options.domain_id), qos, p->listener_.get(),
+        fdds::StatusMask::none());
+    if (p->participant_ != nullptr) break;
+  }
   if (p->participant_ == nullptr) {
     throw DdsConfigError("Fast DDS could not create participant '" + options.name + "' in domain " +
                          std::to_string(options.domain_id) + " with profile " +

@@ -264,6 +264,26 @@ ResolvedParticipantOptions ResolveParticipantOptions(const ParticipantOptions& o
       throw DdsConfigError(peers->origin + ": " + e.what());
     }
   }
+  // Message loss (fault injection). Refused outside `local`: the test transport is confined to
+  // 127.0.0.1 here, and loss on a real network is the network's business.
+  std::optional<std::string> drop_option;
+  if (options.drop_percent) drop_option = std::to_string(*options.drop_percent);
+  if (auto s = FirstSet(drop_option, "drop_percent", env, {"MOCAM_DDS_DROP_PERCENT"})) {
+    if (r.profile != Profile::kLocal) {
+      throw DdsConfigError(s->origin + "=" + Quote(s->value) +
+                           ": message loss is injected with profile local only (a test "
+                           "transport on 127.0.0.1), not with " +
+                           std::string(ToString(r.profile)) + "; unset it");
+    }
+    auto p = ParseBoundedInt(s->value, 0, kMaxDropPercent);
+    if (!p) {
+      throw DdsConfigError(s->origin + "=" + Quote(s->value) +
+                           ": the message loss must be an integer percentage in [0, " +
+                           std::to_string(kMaxDropPercent) + "]");
+    }
+    r.drop_percent = *p;
+  }
+
   if (r.profile == Profile::kLan && r.interface.empty()) {
     throw DdsConfigError(
         "profile lan needs a network interface: set option interface or "

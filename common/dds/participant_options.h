@@ -22,6 +22,10 @@
 /// |                         | participant into a client of that server)            |         |
 /// | MOCAM_DDS_PROFILES_DIR  | load `<profile>.xml` from this directory instead of  | built in|
 /// |                         | the copy of deploy/profiles built into the library   |         |
+/// | MOCAM_DDS_DROP_PERCENT  | `local` only, fault injection: 0..90; the participant| (unset: |
+/// |                         | uses only Fast DDS's test UDPv4 transport on         | normal  |
+/// |                         | 127.0.0.1 (no shared memory), which drops this       | local)  |
+/// |                         | percentage of the RTPS messages it sends             |         |
 ///
 /// A bad value is a DdsConfigError naming the variable (or option), the value and the rule.
 
@@ -79,6 +83,11 @@ struct ParticipantOptions {
   std::string peers;
   /// The participant name, normally ParticipantName(identity) ("mocam/agent/r1"). Required.
   std::string name;
+  /// Fault injection (`local` only): the percentage 0..kMaxDropPercent of outgoing RTPS messages
+  /// to drop. Set (0 included), the participant's only transport is Fast DDS's test UDPv4
+  /// transport on 127.0.0.1 (no shared memory, which would bypass the loss). Unset: taken from
+  /// MOCAM_DDS_DROP_PERCENT; unset there too, the normal transports of the profile.
+  std::optional<int> drop_percent;
 };
 
 /// Options after applying the environment and defaults; every field is set and checked.
@@ -92,7 +101,14 @@ struct ResolvedParticipantOptions {
   std::string name;
   /// Directory with `<profile>.xml` overriding the built-in profiles; empty = built in.
   std::string profiles_dir;
+  /// `local` only: the message loss to inject (ParticipantOptions::drop_percent), validated to
+  /// 0..kMaxDropPercent; nullopt = no fault injection, the profile's transports as they are.
+  std::optional<int> drop_percent;
 };
+
+/// Largest message loss MOCAM_DDS_DROP_PERCENT accepts: at 100 % nothing would arrive, and
+/// above ~90 % discovery alone takes minutes.
+inline constexpr int kMaxDropPercent = 90;
 
 /// Reads one environment variable; nullopt if unset. Injected so tests need no real environment.
 using EnvLookup = std::function<std::optional<std::string>(const char* variable)>;

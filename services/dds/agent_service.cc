@@ -104,6 +104,9 @@ class Agent {
       switch (control->command()) {
         case msg::COMMAND_START:
           started_ = true;
+          // Issued before this process existed: the run went on without it (its previous
+          // process died), whatever the order in which the history arrives.
+          rejoining_ = rejoining_ || control->stamp_unix_ns() < process_start_unix_ns_;
           start_unix_ns_ = control->stamp_unix_ns();
           start_received_ = Clock::now();
           return true;
@@ -131,8 +134,10 @@ class Agent {
   }
 
   /// Until every peer's writer is matched and START has arrived. False if the run ended first.
-  /// A START that arrives before this agent has said READY means the run went on without it
-  /// (its previous process died): it then waits for the coordinator's resume point.
+  /// A START issued before this process started, or one that arrives before this agent has
+  /// said READY, means the run went on without it (its previous process died): it then waits
+  /// for the coordinator's resume point. (The stamp compares the coordinator's wall clock with
+  /// this host's: across hosts they must agree to well under the restart time.)
   bool WaitUntilStarted() {
     bool ready_sent = false;
     bool rejoin_logged = false;
@@ -140,7 +145,8 @@ class Agent {
     std::vector<InboxEvent> events;
     while (!StopRequested()) {
       if (!HandleAll(&events)) return false;
-      if (started_ && !ready_sent) {
+      if (started_ && (rejoining_ || !ready_sent)) {
+        rejoining_ = true;
         if (!rejoin_logged) {
           Log("the run is under way: rejoining, waiting for a resume point from the coordinator");
           status_->Publish(msg::PROCESS_HOLDING, "rejoining: waiting for a resume point");
@@ -482,6 +488,7 @@ class Agent {
   };
   std::map<int, std::deque<ReceivedKey>> recent_keys_;
   bool started_ = false;
+  bool rejoining_ = false;
   std::int64_t start_unix_ns_ = 0;    // START's stamp (the coordinator's wall clock)
   Clock::time_point start_received_;  // when START arrived here
   int exit_status_ = 1;

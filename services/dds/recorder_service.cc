@@ -133,6 +133,10 @@ class Recorder {
     WriteSummaryAndFigures();
     const bool success = monitor_.summary().converged && !stopped && !StopRequested();
     status_->Publish(msg::PROCESS_DONE, stop_reason_, 0, observer_.filter().rejected());
+    // The coordinator waits for this DONE: let it arrive before the writer goes.
+    if (!status_->WaitForAcknowledgments(std::chrono::seconds(2))) {
+      Log("warning: the DONE status was not acknowledged within 2 s");
+    }
     Log("wrote " + std::to_string(trace_.rows_written()) + " rows; " + stop_reason_);
     return success ? 0 : 1;
   }

@@ -97,6 +97,11 @@ class StatusWriter {
   void Publish(std::uint8_t state, const std::string& reason = "", std::uint64_t step = 0,
                const dds::RejectCounts& rejected = {});
   void set_run_id(std::uint64_t run_id) { run_id_ = run_id; }
+  /// Waits until every matched reader has the last status (a process that leaves right after
+  /// its DONE would otherwise take a lost one with it); false on timeout.
+  bool WaitForAcknowledgments(std::chrono::milliseconds timeout) {
+    return writer_.WaitForAcknowledgments(timeout);
+  }
 
  private:
   std::string name_;

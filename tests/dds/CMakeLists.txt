@@ -7,7 +7,7 @@ target_link_libraries(mocam_dds_test_support PUBLIC mocam_dds GTest::gtest PRIVA
 
 # No DDS at all (not even the generated types).
 foreach(name identity_test initial_peers_test participant_options_test sender_registry_test
-             state_filter_test topics_test)
+             state_filter_test topics_test participant_id_test)
   mocam_add_test(${name} SOURCES ${name}.cc LIBS mocam_dds_logic LABELS unit)
 endforeach()
 

@@ -6,6 +6,9 @@
 #include <gtest/gtest.h>
 
 #include <map>
+#include <string>
+#include <utility>
+#include <vector>
 
 namespace mocam::dds {
 namespace {
@@ -127,6 +130,59 @@ TEST_F(ParticipantOptionsTest, DiscoveryServerProfileNeedsAValidServerList) {
 TEST_F(ParticipantOptionsTest, ProfilesDirFromEnvironment) {
   env_["MOCAM_DDS_PROFILES_DIR"] = "/opt/mocam/profiles";
   EXPECT_EQ(RunResolve({}).profiles_dir, "/opt/mocam/profiles");
+}
+
+TEST_F(ParticipantOptionsTest, DropPercentIsUnsetByDefault) {
+  EXPECT_FALSE(RunResolve({}).drop_percent.has_value());
+  env_["MOCAM_DDS_DROP_PERCENT"] = "";  // empty counts as unset
+  EXPECT_FALSE(RunResolve({}).drop_percent.has_value());
+}
+
+TEST_F(ParticipantOptionsTest, DropPercentFromOptionOrEnvironment) {
+  for (const auto& [text, value] :
+       std::vector<std::pair<std::string, int>>{{"0", 0}, {"10", 10}, {"30", 30}, {"90", 90}}) {
+    env_["MOCAM_DDS_DROP_PERCENT"] = text;
+    const ResolvedParticipantOptions r = RunResolve({});
+    ASSERT_TRUE(r.drop_percent.has_value()) << text;
+    EXPECT_EQ(*r.drop_percent, value);
+    EXPECT_EQ(r.profile, Profile::kLocal);
+  }
+  ParticipantOptions o;
+  o.drop_percent = 20;  // the option wins
+  EXPECT_EQ(RunResolve(o).drop_percent, 20);
+}
+
+TEST_F(ParticipantOptionsTest, DropPercentIsStrictlyValidated) {
+  for (const char* bad : {"abc", "-1", "91", "100", "255", " 5", "5 ", "5%", "1e1", "0x10",
+                          "10.5", "+10", "99999999999"}) {
+    env_["MOCAM_DDS_DROP_PERCENT"] = bad;
+    const std::string e = ErrorOf({});
+    EXPECT_NE(e.find(std::string("MOCAM_DDS_DROP_PERCENT='") + bad + "'"), std::string::npos)
+        << "value '" << bad << "': " << e;
+    EXPECT_NE(e.find("integer percentage in [0, 90]"), std::string::npos) << e;
+  }
+  env_.erase("MOCAM_DDS_DROP_PERCENT");
+  ParticipantOptions o;
+  o.drop_percent = 95;
+  EXPECT_NE(ErrorOf(o).find("option drop_percent='95'"), std::string::npos) << ErrorOf(o);
+  o.drop_percent = -3;
+  EXPECT_NE(ErrorOf(o).find("option drop_percent='-3'"), std::string::npos) << ErrorOf(o);
+}
+
+TEST_F(ParticipantOptionsTest, DropPercentIsRefusedOutsideTheLocalProfile) {
+  env_["MOCAM_DDS_DROP_PERCENT"] = "10";
+  env_["MOCAM_DDS_INTERFACE"] = "eth1";
+  env_["MOCAM_DDS_PROFILE"] = "lan";
+  std::string e = ErrorOf({});
+  EXPECT_NE(e.find("MOCAM_DDS_DROP_PERCENT='10'"), std::string::npos) << e;
+  EXPECT_NE(e.find("profile local only"), std::string::npos) << e;
+  EXPECT_NE(e.find("not with lan"), std::string::npos) << e;
+  env_["MOCAM_DDS_PROFILE"] = "discovery-server";
+  env_["MOCAM_DISCOVERY_SERVER"] = "127.0.0.1:11811";
+  e = ErrorOf({});
+  EXPECT_NE(e.find("not with discovery-server"), std::string::npos) << e;
+  env_["MOCAM_DDS_DROP_PERCENT"] = "0";  // set at all: refused, not silently ignored
+  EXPECT_NE(ErrorOf({}).find("profile local only"), std::string::npos);
 }
 
 TEST(DiscoveryServers, ParseLikeRosDiscoveryServer) {

@@ -5,6 +5,7 @@
 #include "common/dds/participant.h"
 
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+#include <fastdds/rtps/transport/test_UDPv4TransportDescriptor.h>
 #include <fastrtps/utils/IPLocator.h>
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -101,6 +102,82 @@ TEST(ParticipantQos, ConfinementCheckCatchesEveryWayOut) {
   q.wire_protocol().builtin.discovery_config.discoveryProtocol =
       eprosima::fastrtps::rtps::DiscoveryProtocol_t::CLIENT;
   EXPECT_EQ(ConfinementViolations(q).size(), 1u);
+}
+
+using LossyDescriptor = eprosima::fastdds::rtps::test_UDPv4TransportDescriptor;
+
+ResolvedParticipantOptions Lossy(int percent) {
+  ResolvedParticipantOptions o = Options(Profile::kLocal);
+  o.drop_percent = percent;
+  return o;
+}
+
+TEST(ParticipantQos, MessageLossUsesOnlyTheTestTransportConfinedLikeTheLocalUdp) {
+  const fdds::DomainParticipantQos local = ParticipantQosFor(Options(Profile::kLocal));
+  for (int percent : {0, 10, 30, 90}) {
+    const fdds::DomainParticipantQos qos = ParticipantQosFor(Lossy(percent));
+    EXPECT_TRUE(ConfinementViolations(qos).empty()) << Joined(ConfinementViolations(qos));
+    EXPECT_FALSE(qos.transport().use_builtin_transports);
+    // One transport only: no shared memory (it would bypass the loss), no plain UDP.
+    ASSERT_EQ(qos.transport().user_transports.size(), 1u);
+    auto lossy = std::dynamic_pointer_cast<LossyDescriptor>(qos.transport().user_transports[0]);
+    ASSERT_TRUE(lossy) << "not the test UDPv4 transport";
+    EXPECT_EQ(lossy->interfaceWhiteList, std::vector<std::string>{"127.0.0.1"});
+    EXPECT_EQ(lossy->interfaceWhiteList, UdpWhitelist(local));  // exactly the local profile's
+    EXPECT_EQ(lossy->maxInitialPeersRange, 120u);
+    EXPECT_EQ(lossy->percentageOfMessagesToDrop, percent);
+    // The data-only drop stalls reliable streams (DDS_NOTES.md); none of the selective drops.
+    EXPECT_EQ(lossy->dropDataMessagesPercentage, 0);
+    EXPECT_EQ(lossy->dropHeartbeatMessagesPercentage, 0);
+    EXPECT_EQ(lossy->dropAckNackMessagesPercentage, 0);
+    EXPECT_EQ(lossy->dropGapMessagesPercentage, 0);
+    EXPECT_EQ(lossy->dropDataFragMessagesPercentage, 0);
+    EXPECT_FALSE(lossy->dropParticipantBuiltinTopicData);
+    // Discovery is the local profile's: unicast on loopback, no multicast.
+    const auto& b = qos.wire_protocol().builtin;
+    EXPECT_EQ(b.initialPeersList, local.wire_protocol().builtin.initialPeersList);
+    EXPECT_EQ(b.metatrafficUnicastLocatorList,
+              local.wire_protocol().builtin.metatrafficUnicastLocatorList);
+    EXPECT_TRUE(b.metatrafficMulticastLocatorList.empty());
+    EXPECT_EQ(b.mutation_tries, 200u);
+  }
+  // The profile manager's descriptors are not modified: the next local QoS is as before.
+  const fdds::DomainParticipantQos again = ParticipantQosFor(Options(Profile::kLocal));
+  ASSERT_EQ(again.transport().user_transports.size(), 2u);
+  EXPECT_EQ(UdpWhitelist(again), std::vector<std::string>{"127.0.0.1"});
+}
+
+TEST(ParticipantQos, ConfinementCheckCoversTheTestTransport) {
+  const fdds::DomainParticipantQos lossy = ParticipantQosFor(Lossy(10));
+  auto with_whitelist = [&](std::vector<std::string> whitelist) {
+    fdds::DomainParticipantQos q = lossy;
+    auto copy = std::make_shared<LossyDescriptor>(
+        *std::dynamic_pointer_cast<LossyDescriptor>(q.transport().user_transports[0]));
+    copy->interfaceWhiteList = std::move(whitelist);
+    q.transport().user_transports[0] = copy;
+    return ConfinementViolations(q);
+  };
+  std::vector<std::string> v = with_whitelist({});
+  ASSERT_EQ(v.size(), 1u) << Joined(v);
+  EXPECT_NE(v[0].find("test UDPv4 transport has no interfaceWhiteList"), std::string::npos) << v[0];
+  v = with_whitelist({"127.0.0.1", "192.0.2.2"});
+  ASSERT_EQ(v.size(), 1u) << Joined(v);
+  EXPECT_NE(v[0].find("non-loopback address 192.0.2.2"), std::string::npos) << v[0];
+  fdds::DomainParticipantQos q = lossy;
+  q.transport().use_builtin_transports = true;
+  EXPECT_EQ(ConfinementViolations(q).size(), 1u);
+}
+
+TEST(Participant, RefusesMessageLossOutsideTheLocalProfile) {
+  ResolvedParticipantOptions o = Options(Profile::kLan);
+  o.interface = "lo";
+  o.drop_percent = 10;
+  try {
+    Participant::Create(o);  // refused before anything is created
+    FAIL() << "expected DdsConfigError";
+  } catch (const DdsConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("profile local only"), std::string::npos) << e.what();
+  }
 }
 
 TEST(ParticipantQos, LanProfileIsRestrictedToTheNamedInterface) {

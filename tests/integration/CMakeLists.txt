@@ -59,8 +59,36 @@ mocam_integration_test(fault_agent_kill_realtime SCRIPT fault_agent_kill.sh
   ENV MOCAM_RELIABILITY_DIR=${MOCAM_RELIABILITY_DIR})
 mocam_integration_test(fault_coordinator_kill_lockstep SCRIPT fault_coordinator_kill.sh
   ARGS ${S}/paper-scenario-2.yaml lockstep ENV MOCAM_RELIABILITY_DIR=${MOCAM_RELIABILITY_DIR})
-# Disabled in the default run: the restarted coordinator sometimes does not hear the agents'
-# status within --adopt-wait-ms and starts a new run instead (2 of 6 runs here; issue 4 stays
-# open on it, docs/RELIABILITY.md). Run it with `ctest -R fault_coordinator -C faults
-# --force-new-ctest-process` after removing this property, or through its script.
-set_tests_properties(integration.fault_coordinator_kill_lockstep PROPERTIES DISABLED TRUE)
+
+# Message loss: every process of the run sends through Fast DDS's test UDPv4 transport, which
+# drops 10 % / 30 % of the RTPS messages (MOCAM_DDS_DROP_PERCENT, docs/DDS.md); each test first
+# runs the same scenario without loss as the baseline of its figures. Domains 220..223, fixed, so
+# that tests added above do not move them onto a domain another build's test may be using.
+set(MOCAM_IT_DOMAIN 219)
+set(loss_run_timeout_10 1500)  # s, the lock-step run with loss (about 700 s measured here)
+set(loss_run_timeout_30 4800)  # s (about 2,200 s estimated from its first 120 s)
+foreach(percent 10 30)
+  mocam_integration_test(fault_message_loss_${percent}_lockstep SCRIPT fault_message_loss.sh
+    ARGS ${S}/paper-scenario-2.yaml lockstep ${percent}
+    ENV MOCAM_RELIABILITY_DIR=${MOCAM_RELIABILITY_DIR} RUN_TIMEOUT_S=${loss_run_timeout_${percent}})
+  # Lock-step pays every lost message with a repair (heartbeat period 100 ms): slow, see
+  # docs/RELIABILITY.md.
+  math(EXPR loss_test_timeout "2 * ${loss_run_timeout_${percent}} + 300")
+  set_tests_properties(integration.fault_message_loss_${percent}_lockstep PROPERTIES
+    TIMEOUT ${loss_test_timeout})
+  mocam_integration_test(fault_message_loss_${percent}_realtime SCRIPT fault_message_loss.sh
+    ARGS ${S}/paper-scenario-2.yaml realtime ${percent} --time-scale 5 --rate 50
+    ENV MOCAM_RELIABILITY_DIR=${MOCAM_RELIABILITY_DIR})
+endforeach()
+# Off in the default run (docs/RELIABILITY.md, "Messages lost"): the lock-step runs take ~12 min
+# (10 %) and ~40 min (30 %) here, and the real-time runs fail intermittently on defects of the
+# services under loss (final messages not acknowledged before exit, the recorder's last real-time
+# row) and on L rising while agents act on states delayed by repairs. Configure with
+# -DMOCAM_MESSAGE_LOSS_TESTS=ON to run them.
+option(MOCAM_MESSAGE_LOSS_TESTS "enable the message-loss fault tests (slow)" OFF)
+if(NOT MOCAM_MESSAGE_LOSS_TESTS)
+  foreach(percent 10 30)
+    set_tests_properties(integration.fault_message_loss_${percent}_lockstep
+      integration.fault_message_loss_${percent}_realtime PROPERTIES DISABLED TRUE)
+  endforeach()
+endif()

@@ -108,7 +108,7 @@ finish_faulted_run() {
   local scenario=$1 mode=$2 coordinator=$3; shift 3
   local -A renamed=()
   local pair; for pair in "$@"; do renamed[${pair%%=*}]=${pair#*=}; done
-  wait_for "$coordinator" 300
+  wait_for "$coordinator" "${RUN_TIMEOUT_S:-300}"  # longer for slow faults (message loss)
   local coordinator_status=$STATUS
   wait_for recorder 60
   local recorder_status=$STATUS
