@@ -66,7 +66,7 @@ mocam_integration_test(fault_coordinator_kill_lockstep SCRIPT fault_coordinator_
 # that tests added above do not move them onto a domain another build's test may be using.
 set(MOCAM_IT_DOMAIN 219)
 set(loss_run_timeout_10 1500)  # s, the lock-step run with loss (about 700 s measured here)
-set(loss_run_timeout_30 4800)  # s (about 2,200 s estimated from its first 120 s)
+set(loss_run_timeout_30 4800)  # s (about 1,700 s estimated: t = 56 s of 82 s after 19 min)
 foreach(percent 10 30)
   mocam_integration_test(fault_message_loss_${percent}_lockstep SCRIPT fault_message_loss.sh
     ARGS ${S}/paper-scenario-2.yaml lockstep ${percent}
@@ -80,8 +80,8 @@ foreach(percent 10 30)
     ARGS ${S}/paper-scenario-2.yaml realtime ${percent} --time-scale 5 --rate 50
     ENV MOCAM_RELIABILITY_DIR=${MOCAM_RELIABILITY_DIR})
 endforeach()
-# Off in the default run (docs/RELIABILITY.md, "Messages lost"): the lock-step runs take ~12 min
-# (10 %) and ~40 min (30 %) here, and the real-time runs fail intermittently on defects of the
+# Off in the default run (docs/RELIABILITY.md, "Messages lost"): the lock-step runs take ~10 min
+# (10 %) and ~30 min (30 %) here, and the real-time runs fail intermittently on defects of the
 # services under loss (final messages not acknowledged before exit, the recorder's last real-time
 # row) and on L rising while agents act on states delayed by repairs. Configure with
 # -DMOCAM_MESSAGE_LOSS_TESTS=ON to run them.
