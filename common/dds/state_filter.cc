@@ -115,10 +115,15 @@ Admission StateFilter::Admit(const RobotStateSample& sample, const SampleOrigin&
   return Admission{std::nullopt, new_source};
 }
 
-void StateFilter::OnWriterLost(const Guid& writer) {
+bool StateFilter::OnWriterLost(const Guid& writer) {
+  bool bound = false;
   for (auto& [id, track] : robots_) {
-    if (track.source && track.source->writer == writer) track.lost = true;
+    if (track.source && track.source->writer == writer) {
+      track.lost = true;
+      bound = true;
+    }
   }
+  return bound;
 }
 
 bool StateFilter::IsTrackStale(const RobotTrack& track, Clock::time_point now) const {

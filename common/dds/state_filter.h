@@ -106,8 +106,9 @@ class StateFilter {
   Admission Admit(const RobotStateSample& sample, const SampleOrigin& origin);
 
   /// The writer lost liveliness or was unmatched: its robot (if bound to it) becomes stale and
-  /// a new source may take over at once.
-  void OnWriterLost(const Guid& writer);
+  /// a new source may take over at once. True if it was a robot's bound source (the loss of a
+  /// rejected impostor's writer changes nothing and returns false).
+  bool OnWriterLost(const Guid& writer);
 
   /// True if `robot_id` has no admitted sample younger than stale_after at `now`, or its
   /// source was lost, or it is not a robot of the scenario.

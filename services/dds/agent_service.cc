@@ -75,10 +75,8 @@ class Agent {
       return true;
     }
     if (auto* lost = std::get_if<WriterLost>(&event)) {
-      filter_.OnWriterLost(lost->writer);
       // Only the loss of the robot's bound source matters (not of a rejected impostor's).
-      if (filter_.LastFresh(lost->topic_robot_id) &&
-          filter_.IsStale(lost->topic_robot_id, Clock::now())) {
+      if (filter_.OnWriterLost(lost->writer)) {
         Log("lost the state writer of " + lost->topic_robot_id + " (liveliness)");
         if (started_) {
           status_->Publish(msg::PROCESS_HOLDING,
@@ -398,10 +396,7 @@ class Agent {
   /// agree (NTP), or the scenario time of this robot is offset by their difference.
   Clock::time_point RunStartOnSteadyClock() const {
     if (!resume_) return start_received_;
-    const std::int64_t now_unix_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
-                                         std::chrono::system_clock::now().time_since_epoch())
-                                         .count();
-    return Clock::now() - std::chrono::nanoseconds(now_unix_ns - start_unix_ns_);
+    return Clock::now() - std::chrono::nanoseconds(NowUnixNs() - start_unix_ns_);
   }
 
   /// Lock-step: publishes a newly computed sample and keeps it until the recorder has it.
@@ -474,10 +469,7 @@ class Agent {
   const std::string recorder_name_;
   std::unique_ptr<dds::Reader<msg::RobotState>> resume_reader_;
   std::optional<runtime::RobotSample> resume_;  // set when rejoining a run under way
-  const std::int64_t process_start_unix_ns_ =
-      std::chrono::duration_cast<std::chrono::nanoseconds>(
-          std::chrono::system_clock::now().time_since_epoch())
-          .count();
+  const std::int64_t process_start_unix_ns_ = NowUnixNs();
   const std::chrono::seconds rejoin_timeout_{30};
   std::vector<runtime::RobotSample> early_;
   std::map<int, Latest> latest_;

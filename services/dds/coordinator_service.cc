@@ -19,12 +19,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 using std::chrono::milliseconds;
 
-std::int64_t NowUnixNs() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(
-             std::chrono::system_clock::now().time_since_epoch())
-      .count();
-}
-
 dds::RunSettings MakeRunSettings(const CoordinatorOptions& o, const core::Scenario& scenario) {
   dds::RunSettings run;
   std::random_device random;
@@ -178,15 +172,11 @@ class Coordinator {
         }
         if (s->state() == msg::PROCESS_HOLDING) Log(name + " holds: " + s->reason().to_string());
       } else if (auto* a = std::get_if<StateArrival>(&e)) {
-        if (observer_.OnState(*a)) resume_.Keep(*a, run_.scenario, observer_.lockstep());
+        if (observer_.OnState(*a)) resume_.Keep(*a);
       } else if (auto* lost = std::get_if<WriterLost>(&e)) {
-        observer_.OnWriterLost(*lost);
-        const std::string& id = lost->topic_robot_id;
         // Only the loss of the robot's bound source counts (not of a rejected impostor's).
-        if (!end_reason_.empty() || !observer_.filter().LastFresh(id) ||
-            !observer_.filter().IsStale(id, Clock::now())) {
-          continue;
-        }
+        if (!observer_.OnWriterLost(*lost) || !end_reason_.empty()) continue;
+        const std::string& id = lost->topic_robot_id;
         Log("robot " + id + " lost (its state writer is gone)");
         if (started_) resume_.OnLost(id, Clock::now());
       }

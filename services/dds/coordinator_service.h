@@ -28,7 +28,7 @@ struct CoordinatorOptions {
   std::chrono::seconds ready_timeout{60};  ///< give up when not everyone is ready by then
   /// How long a starting coordinator listens for a run under way to adopt (a restart).
   std::chrono::milliseconds adopt_wait{5000};
-  std::chrono::seconds lost_timeout{30};   ///< stop the run when a robot stays silent this long
+  std::chrono::seconds lost_timeout{30};  ///< stop the run when a robot stays silent this long
 };
 
 int RunCoordinator(const CoordinatorOptions& options);

@@ -9,11 +9,10 @@ ResumeServer::ResumeServer(std::shared_ptr<dds::Participant> participant,
                            const dds::ScenarioAndRun& run)
     : participant_(std::move(participant)), run_(run) {}
 
-void ResumeServer::Keep(const StateArrival& arrival, const core::Scenario& scenario,
-                        bool lockstep) {
-  const int robot = RobotIndex(scenario, arrival.topic_robot_id);
+void ResumeServer::Keep(const StateArrival& arrival) {
+  const int robot = RobotIndex(run_.scenario, arrival.topic_robot_id);
   if (robot < 0) return;
-  auto it = history_.try_emplace(robot, lockstep).first;
+  auto it = history_.try_emplace(robot, run_.run.mode == dds::RunMode::kLockstep).first;
   it->second.Keep(FromWire(dds::FromMessage(arrival.data), robot));
 }
 

@@ -25,7 +25,7 @@ class ResumeServer {
   ResumeServer(std::shared_ptr<dds::Participant> participant, const dds::ScenarioAndRun& run);
 
   /// An admitted state sample.
-  void Keep(const StateArrival& arrival, const core::Scenario& scenario, bool lockstep);
+  void Keep(const StateArrival& arrival);
   /// The source of robot `id` was lost at `now`.
   void OnLost(const std::string& id, std::chrono::steady_clock::time_point now);
   /// Publishes resume points of the robots still lost (`is_back(id)`: a new source delivers);

@@ -25,7 +25,7 @@ bool RunObserver::OnState(const StateArrival& arrival) {
   return true;
 }
 
-void RunObserver::OnWriterLost(const WriterLost& lost) { filter_.OnWriterLost(lost.writer); }
+bool RunObserver::OnWriterLost(const WriterLost& lost) { return filter_.OnWriterLost(lost.writer); }
 
 std::optional<core::StateVector> RunObserver::LatestState() const {
   const core::StateLayout layout(run_.scenario);

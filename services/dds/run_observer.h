@@ -22,7 +22,8 @@ class RunObserver {
 
   /// Admits a state sample; returns whether it was admitted.
   bool OnState(const StateArrival& arrival);
-  void OnWriterLost(const WriterLost& lost);
+  /// True if the lost writer was the robot's bound source (StateFilter::OnWriterLost).
+  bool OnWriterLost(const WriterLost& lost);
 
   /// Lock-step: the next whole committed step x_n, if every robot's has arrived.
   std::optional<runtime::StepAssembler::Step> NextStep() { return steps_.Next(); }

@@ -13,12 +13,6 @@
 namespace mocam::services {
 namespace {
 
-std::int64_t NowUnixNs() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(
-             std::chrono::system_clock::now().time_since_epoch())
-      .count();
-}
-
 std::size_t U(int i) { return static_cast<std::size_t>(i); }
 
 }  // namespace
@@ -52,6 +46,12 @@ std::shared_ptr<dds::Participant> MakeParticipant(const DdsCliOptions& options,
   p.discovery_server = options.discovery_server;
   p.name = name;
   return dds::Participant::Create(p);
+}
+
+std::int64_t NowUnixNs() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(
+             std::chrono::system_clock::now().time_since_epoch())
+      .count();
 }
 
 std::vector<std::string> RobotIds(const core::Scenario& scenario) {

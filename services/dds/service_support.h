@@ -45,6 +45,9 @@ void AddDdsOptions(CLI::App& app, DdsCliOptions* options);
 std::shared_ptr<dds::Participant> MakeParticipant(const DdsCliOptions& options,
                                                   const std::string& name);
 
+/// Wall clock, ns since the Unix epoch (the stamps of every mocam message).
+std::int64_t NowUnixNs();
+
 /// Robot ids in index order (shadowees, then shadowers).
 std::vector<std::string> RobotIds(const core::Scenario& scenario);
 /// Index of robot `id`, or −1.

@@ -171,20 +171,13 @@ struct ProcessSupervisor::SavedSignals {
   std::vector<std::pair<int, struct sigaction>> actions;
 };
 
-/// One started child: its pipes, the unterminated end of each stream, how it ended.
-struct ProcessSupervisor::Child {
-  std::string name;
-  pid_t pid = -1;
+/// One started child: how it runs or ended (its ChildStatus; `runtime` is filled in by
+/// StatusOf), its pipes, the unterminated end of each stream.
+struct ProcessSupervisor::Child : ChildStatus {
   int fd[2] = {-1, -1};    // stdout, stderr read ends (non-blocking)
   std::string partial[2];  // what was read after the last '\n' of each stream
   Clock::time_point start;
   Clock::time_point end;
-  bool running = true;
-  bool exited = false;
-  int exit_code = 0;
-  int term_signal = 0;
-  bool sent_sigterm = false;
-  bool sent_sigkill = false;
 };
 
 std::string SignalName(int signal_number) {
@@ -448,15 +441,7 @@ std::vector<ChildStatus> ProcessSupervisor::Statuses() const {
 }
 
 ChildStatus ProcessSupervisor::StatusOf(const Child& c) const {
-  ChildStatus s;
-  s.name = c.name;
-  s.pid = c.pid;
-  s.running = c.running;
-  s.exited = c.exited;
-  s.exit_code = c.exit_code;
-  s.term_signal = c.term_signal;
-  s.sent_sigterm = c.sent_sigterm;
-  s.sent_sigkill = c.sent_sigkill;
+  ChildStatus s = c;  // the status part of the child
   s.runtime = (c.running ? Clock::now() : c.end) - c.start;
   return s;
 }

@@ -207,6 +207,12 @@ TEST_F(StateFilterTest, SilentButAliveSourceIsNotReplaced) {
   EXPECT_TRUE(RunAdmit(State("p1", 101, 1), 10 * kStale, WriterGuid(1)).accepted());
 }
 
+TEST_F(StateFilterTest, OnlyTheLossOfABoundSourceIsReported) {
+  EXPECT_TRUE(RunAdmit(State("p1", 1), milliseconds(0), WriterGuid(1)).accepted());
+  EXPECT_FALSE(filter_.OnWriterLost(WriterGuid(9)));  // an impostor's, never bound
+  EXPECT_TRUE(filter_.OnWriterLost(WriterGuid(1)));
+}
+
 TEST_F(StateFilterTest, LosingAnUnrelatedWriterChangesNothing) {
   EXPECT_TRUE(RunAdmit(State("p1", 1), milliseconds(0), WriterGuid(1)).accepted());
   filter_.OnWriterLost(WriterGuid(9));
