@@ -35,7 +35,7 @@ class Agent {
         id_(RobotIds(scenario_)[U(robot)]),
         lockstep_(run_.run.mode == dds::RunMode::kLockstep),
         L_(scenario_),
-        qos_(StateQosForRun(run_.run)),
+        qos_(StateQosForRun(run_.run, StateReaderUse::kControl)),
         status_(status),
         inbox_(inbox),
         writer_(participant, scenario_, robot, run_.run.run_id, qos_, lockstep_),

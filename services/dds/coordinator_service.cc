@@ -119,12 +119,10 @@ class Coordinator {
         " processes");
     if (adopted_) {
       Log("adopted run " + std::to_string(run_.run.run_id) + " under way; watching it");
-      start_ = Clock::now();
       started_ = true;
     } else {
       if (!WaitReady()) return 1;
       Command(msg::COMMAND_START, 0.0, 0, "");
-      start_ = Clock::now();
       started_ = true;
       Log("all ready; start");
     }
@@ -233,10 +231,18 @@ class Coordinator {
             break;
           }
         }
-      } else if (auto x = observer_.LatestState()) {
-        t = std::chrono::duration<double>(now - start_).count() * run_.run.time_scale;
-        core::RobotPositions(run_.scenario, *x, &z);
-        end = observer_.EndsRun(monitor.Add(t, z, observer_.L().Value(z)), 0, t);
+      } else {
+        // The rows the recorder writes (RunObserver::rows): the run ends on a row, and DONE
+        // carries its time, at which the recorder then writes its last row.
+        while (auto row = observer_.rows()->Next()) {
+          if (!row->complete()) continue;  // a robot missing: nothing to judge
+          t = row->t_s;
+          core::RobotPositions(run_.scenario, row->x, &z);
+          if (observer_.EndsRun(monitor.Add(t, z, observer_.L().Value(z)), 0, t)) {
+            end = true;
+            break;
+          }
+        }
       }
       if (end) {
         const core::RunSummary& summary = monitor.summary();
@@ -315,7 +321,6 @@ class Coordinator {
   std::set<std::string> done_;
   std::set<std::string> failed_;
   std::uint64_t control_sequence_ = 0;
-  Clock::time_point start_;
   bool started_ = false;
   const std::string recorder_name_ = dds::ParticipantName({dds::ProcessRole::kRecorder, "", ""});
   std::uint64_t recorder_first_missing_ = 0;  // from the recorder's progress reports

@@ -21,11 +21,17 @@ using Clock = std::chrono::steady_clock;
 using std::chrono::milliseconds;
 
 /// Allowed rise of L between recorded instants, relative to max(1, L). Lock-step: rounding, as
-/// `mocam simulate`. Real time: each robot acts on peers' states up to one control period old,
-/// and a recorded row joins the robots' latest samples, which may be one period apart (0.2 s of
-/// scenario time at 50 Hz and time scale 10), so L is non-increasing only up to that skew.
+/// `mocam simulate`. Real time: each robot acts on peers' states up to one control period old
+/// (plus the delivery delay), so its velocity is a descent direction of L only up to that delay.
 constexpr double kLockstepLTolerance = 1e-12;
 constexpr double kRealtimeLTolerance = 1e-3;
+
+/// Real time, after DONE: the coordinator judged the run on the row at DONE's time
+/// (RunObserver::rows), so the recorder's last row is at that time too, once every robot's
+/// samples reach it (they may still be in flight, or being repaired); it gives up when no
+/// sample has arrived for kEndQuiet (the agents stopped) or kEndGrace after DONE.
+constexpr milliseconds kEndQuiet{500};
+constexpr milliseconds kEndGrace{3000};
 
 class Recorder {
  public:
@@ -52,29 +58,28 @@ class Recorder {
     bool ready_sent = false;
     bool started = false;
     std::optional<std::string> end;  // the coordinator's DONE/STOP reason
+    double end_t = 0.0;              // and the scenario time it refers to
     bool stopped = false;
     const std::size_t stride = core::RecordStride(scenario_.integration);
-    const auto record_period =
-        std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(
-            scenario_.integration.record_interval_s / run_.run.time_scale));
-    Clock::time_point start{};
-    Clock::time_point next_record{};
     Clock::time_point end_seen{};
+    Clock::time_point last_sample_at = Clock::now();
     std::vector<InboxEvent> events;
     while (!StopRequested()) {
       inbox_->WaitAndDrain(Clock::now() + milliseconds(50), &events);
       for (InboxEvent& e : events) {
         if (auto* a = std::get_if<StateArrival>(&e)) {
-          observer_.OnState(*a);
+          if (const auto sample = observer_.OnState(*a)) {
+            last_sample_at = Clock::now();
+            newest_t_ = std::max(newest_t_, sample->t_s);
+          }
         } else if (auto* lost = std::get_if<WriterLost>(&e)) {
           observer_.OnWriterLost(*lost);
         } else if (const auto c = ControlOf(e, run_.run.run_id)) {
           if (c->command() == msg::COMMAND_START && !started) {
             started = true;
-            start = Clock::now();
-            next_record = start;
           } else if (c->command() == msg::COMMAND_DONE || c->command() == msg::COMMAND_STOP) {
             end = c->reason().to_string();
+            end_t = c->t();
             stopped = c->command() == msg::COMMAND_STOP;
             end_seen = Clock::now();
           }
@@ -114,17 +119,18 @@ class Recorder {
           break;
         }
       } else {
-        const Clock::time_point now = Clock::now();
-        if (now >= next_record) {
-          TrackGaps(now);
-          if (!gap_open_) RecordLatest(/*last=*/end.has_value());
-          next_record += record_period;
-          if (next_record < now) next_record = now + record_period;
-        }
+        const double until = end && !stopped ? end_t : INFINITY;
+        RecordAligned(until);
         if (end) {
-          RecordLatest(/*last=*/true);
-          stop_reason_ = *end;
-          break;
+          const Clock::time_point now = Clock::now();
+          const auto frontier = observer_.rows()->frontier();
+          if (stopped || (frontier && *frontier >= end_t) || now - last_sample_at > kEndQuiet ||
+              now - end_seen > kEndGrace) {
+            RecordAligned(until);
+            RecordLast(until);
+            stop_reason_ = *end;
+            break;
+          }
         }
       }
     }
@@ -172,62 +178,64 @@ class Recorder {
     }
   }
 
-  /// Real time: a row from the latest state of every robot, aligned to the newest sample's time
-  /// (RunObserver::AlignedLatestState), with the velocities and inputs they published.
-  void RecordLatest(bool last) {
-    double t = 0.0;
-    const auto x = observer_.AlignedLatestState(&t);
-    if (!x || (last_row_t_ && t <= *last_row_t_)) return;
-    core::TraceRow row = core::MakeTraceRow(system_, scenario_, t, *x);
-    for (const auto& [robot, s] : observer_.latest()) {
-      row.velocity[static_cast<std::size_t>(robot)] = s.velocity;
-      row.input[static_cast<std::size_t>(robot)] = s.input;
+  /// Real time: every row the robots' samples complete (runtime::RowAligner); a row a robot is
+  /// missing from is a gap of the summary instead.
+  void RecordAligned(double until) {
+    while (auto row = observer_.rows()->Next(until)) {
+      if (row->complete()) {
+        AppendRealtimeRow(*row);
+      } else {
+        MarkGap(row->t_s, row->missing);
+      }
     }
-    monitor_.Add(t, row.position, row.L);
-    trace_.Append(row);
-    last_row_t_ = t;
-    if (gap_closing_) {
-      gaps_.back().t_to = t;
-      gap_closing_ = false;
-      Log("gap in the recording closed at t = " + std::to_string(t) + " s");
-    }
-    if (last) finished_ = true;
   }
 
-  /// Real time: no row while a robot's state is stale, or older than three of its control
-  /// periods (a row would extrapolate it further than that from its last velocity: a killed
-  /// robot before its loss is detected, a starved one); the interval is a gap of the summary.
-  void TrackGaps(Clock::time_point now) {
-    if (!last_row_t_) return;  // not recording yet
-    const auto fresh_for_a_row = std::chrono::duration_cast<Clock::duration>(
-        std::chrono::duration<double>(3.0 / run_.run.control_rate_hz));
-    std::vector<std::string> stale;
-    for (const std::string& id : RobotIds(scenario_)) {
-      const auto last = observer_.filter().LastFresh(id);
-      if (observer_.filter().IsStale(id, now) || !last || now - *last > fresh_for_a_row) {
-        stale.push_back(id);
-      }
-    }
-    if (!stale.empty() && !gap_open_) {
-      gap_open_ = true;
-      gaps_.push_back({*last_row_t_, *last_row_t_, stale});
-      std::string names;
-      for (const std::string& id : stale) names += " " + id;
-      Log("gap in the recording from t = " + std::to_string(*last_row_t_) + " s: stale" + names);
-    } else if (!stale.empty()) {
-      for (const std::string& id : stale) {
-        auto& robots = gaps_.back().robots;
-        if (std::find(robots.begin(), robots.end(), id) == robots.end()) robots.push_back(id);
-      }
-    } else if (gap_open_) {
+  /// Real time, at the end: the row at `until` (DONE's time), or at the latest instant every
+  /// robot has reached if earlier, and a gap to the end for robots whose samples stopped early
+  /// (gone for good).
+  void RecordLast(double until) {
+    if (auto row = observer_.rows()->Last(until); row && row->complete()) AppendRealtimeRow(*row);
+    const std::vector<int> lagging = observer_.rows()->Lagging();
+    if (!lagging.empty()) MarkGap(newest_t_, lagging);
+    finished_ = true;
+  }
+
+  void AppendRealtimeRow(const runtime::RowAligner::Row& aligned) {
+    core::TraceRow row = core::MakeTraceRow(system_, scenario_, aligned.t_s, aligned.x);
+    row.velocity = aligned.velocity;  // as the robots published them
+    row.input = aligned.input;
+    monitor_.Add(aligned.t_s, row.position, row.L);
+    trace_.Append(row);
+    last_row_t_ = aligned.t_s;
+    if (gap_open_) {
+      gaps_.back().t_to = aligned.t_s;
       gap_open_ = false;
-      gap_closing_ = true;  // the next row's time closes it
+      Log("gap in the recording closed at t = " + std::to_string(aligned.t_s) + " s");
+    }
+  }
+
+  /// A recorded instant `t_s` that `robots` are missing from: opens a gap from the last row, or
+  /// adds them to the open one.
+  void MarkGap(double t_s, const std::vector<int>& robots) {
+    const std::vector<std::string> ids = RobotIds(scenario_);
+    if (!gap_open_) {
+      gap_open_ = true;
+      const double from = last_row_t_.value_or(t_s);
+      gaps_.push_back({from, std::max(from, t_s), {}});
+      std::string names;
+      for (int i : robots) names += " " + ids[static_cast<std::size_t>(i)];
+      Log("gap in the recording from t = " + std::to_string(from) + " s: missing" + names);
+    }
+    gaps_.back().t_to = std::max(gaps_.back().t_to, t_s);
+    auto& listed = gaps_.back().robots;
+    for (int i : robots) {
+      const std::string& id = ids[static_cast<std::size_t>(i)];
+      if (std::find(listed.begin(), listed.end(), id) == listed.end()) listed.push_back(id);
     }
   }
 
   void WriteSummaryAndFigures() {
     io::RunMetadata meta;
-    if (gap_open_ && !gaps_.empty()) gaps_.back().t_to = monitor_.summary().t_end;
     meta.gaps = gaps_;
     meta.producer = "recorder";
     meta.stop_reason = stop_reason_;
@@ -256,12 +264,12 @@ class Recorder {
   core::RunMonitor monitor_;
   io::TraceCsvWriter trace_;
   std::unique_ptr<StateReaders> readers_;
+  double newest_t_ = 0.0;  // newest admitted sample time (real time)
   std::optional<double> last_row_t_;
   bool finished_ = false;
   std::string stop_reason_;
   std::vector<io::RunMetadata::Gap> gaps_;
-  bool gap_open_ = false;
-  bool gap_closing_ = false;
+  bool gap_open_ = false;                  // the last recorded instant was a gap
   std::optional<std::uint64_t> recorded_;  // last step recorded (lock-step)
   std::optional<std::uint64_t> reported_;  // last step reported to the agents
   Clock::time_point reported_at_{};

@@ -1,70 +1,52 @@
 #include "services/dds/run_observer.h"
 
-#include <cmath>
+#include <algorithm>
+#include <chrono>
 
 #include "common/core/simulator.h"
 
 namespace mocam::services {
 
+namespace {
+
+/// Real time: a robot is interpolated between two of its samples at most this many of its
+/// control periods apart; farther apart (lost, killed, starved, cut off) it is missing.
+constexpr double kMaxSpanPeriods = 3.0;
+
+}  // namespace
+
 RunObserver::RunObserver(const dds::ScenarioAndRun& run)
     : run_(run),
       L_(run.scenario),
       filter_(run.scenario, {run.run.run_id, run.run.stale_timeout, {}}),
-      steps_(run.scenario) {}
+      steps_(run.scenario) {
+  if (!lockstep()) {
+    // Scenario seconds: a control period is time_scale / rate; a row waits for a robot as long
+    // as it may be silent before it counts as stale.
+    const double period_s = run.run.time_scale / run.run.control_rate_hz;
+    const double max_span_s = kMaxSpanPeriods * period_s;
+    const double wait_s =
+        std::max(max_span_s,
+                 std::chrono::duration<double>(run.run.stale_timeout).count() * run.run.time_scale);
+    rows_.emplace(run.scenario, run.scenario.integration.record_interval_s, max_span_s, wait_s);
+  }
+}
 
-bool RunObserver::OnState(const StateArrival& arrival) {
+std::optional<runtime::RobotSample> RunObserver::OnState(const StateArrival& arrival) {
   const dds::RobotStateSample wire = dds::FromMessage(arrival.data);
   if (!filter_.Admit(wire, dds::ToOrigin(arrival.meta, arrival.topic_robot_id)).accepted()) {
-    return false;
+    return std::nullopt;
   }
   const runtime::RobotSample sample = FromWire(wire, RobotIndex(run_.scenario, wire.robot_id));
-  if (lockstep()) {
+  if (rows_) {
+    rows_->Add(sample);
+  } else {
     steps_.Add(sample);
   }
-  latest_[sample.robot] = sample;
-  return true;
+  return sample;
 }
 
 bool RunObserver::OnWriterLost(const WriterLost& lost) { return filter_.OnWriterLost(lost.writer); }
-
-std::optional<core::StateVector> RunObserver::LatestState() const {
-  const core::StateLayout layout(run_.scenario);
-  if (static_cast<int>(latest_.size()) < layout.num_robots()) return std::nullopt;
-  core::StateVector x(layout.size(), 0.0);
-  for (const auto& [robot, s] : latest_) {
-    if (layout.is_shadower(robot)) {
-      const int j = robot - layout.num_shadowees();
-      x[layout.r(j)] = s.r;
-      x[layout.theta(j)] = s.theta;
-    } else {
-      x[layout.p(robot)] = s.position.x();
-      x[layout.p(robot) + 1] = s.position.y();
-    }
-  }
-  return x;
-}
-
-std::optional<core::StateVector> RunObserver::AlignedLatestState(double* t_s) const {
-  const core::StateLayout layout(run_.scenario);
-  if (static_cast<int>(latest_.size()) < layout.num_robots()) return std::nullopt;
-  double t = latest_.begin()->second.t_s;
-  for (const auto& [robot, s] : latest_) t = std::max(t, s.t_s);
-  core::StateVector x(layout.size(), 0.0);
-  for (const auto& [robot, s] : latest_) {
-    const core::Vec2 z = s.position + s.velocity * (t - s.t_s);
-    if (layout.is_shadower(robot)) {
-      const int j = robot - layout.num_shadowees();
-      const core::Vec2 d = z - run_.scenario.shadowers[static_cast<std::size_t>(j)].focal_point;
-      x[layout.r(j)] = d.norm();
-      x[layout.theta(j)] = std::atan2(d.y(), d.x());
-    } else {
-      x[layout.p(robot)] = z.x();
-      x[layout.p(robot) + 1] = z.y();
-    }
-  }
-  *t_s = t;
-  return x;
-}
 
 bool RunObserver::EndsRun(const core::InstantMeasures& m, std::uint64_t step, double t_s) const {
   const core::IntegrationOptions& opt = run_.scenario.integration;

@@ -5,11 +5,11 @@
 /// through the admission filter, whole lock-step steps in order, the latest state of each robot
 /// in real time, and the rule that ends a run.
 
-#include <map>
 #include <optional>
 
 #include "common/core/lyapunov.h"
 #include "common/core/measures.h"
+#include "common/runtime/row_aligner.h"
 #include "common/runtime/step_assembler.h"
 #include "services/dds/service_support.h"
 
@@ -20,8 +20,8 @@ class RunObserver {
   /// `run` must outlive the observer.
   explicit RunObserver(const dds::ScenarioAndRun& run);
 
-  /// Admits a state sample; returns whether it was admitted.
-  bool OnState(const StateArrival& arrival);
+  /// Admits a state sample; returns it as the runtime sees it if it was admitted.
+  std::optional<runtime::RobotSample> OnState(const StateArrival& arrival);
   /// True if the lost writer was the robot's bound source (StateFilter::OnWriterLost).
   bool OnWriterLost(const WriterLost& lost);
 
@@ -33,18 +33,11 @@ class RunObserver {
   }
   const runtime::StepAssembler& steps() const { return steps_; }
 
-  /// Real time: the state of (1) from the latest admitted sample of every robot, or nullopt
-  /// while a robot has published none.
-  std::optional<core::StateVector> LatestState() const;
-  /// Real time: the state of (1) at the time of the newest latest sample, every robot's
-  /// position extrapolated from its latest sample with the velocity it published
-  /// (z + v (t − t_s)), so that a recorded row does not join robots as they were at different
-  /// instants. nullopt while a robot has published none. `t_s` receives the time.
-  std::optional<core::StateVector> AlignedLatestState(double* t_s) const;
-
-  /// Latest admitted sample of every robot that has one, by robot index.
-  const std::map<int, runtime::RobotSample>& latest() const { return latest_; }
-
+  /// Real time: the admitted samples joined into rows at common instants (every
+  /// record_interval), each robot interpolated between its samples; nullptr in lock-step. The
+  /// coordinator judges the run and the recorder writes its trace from the same rows, so the
+  /// recorder's last row is the instant the coordinator ended the run on.
+  runtime::RowAligner* rows() { return rows_ ? &*rows_ : nullptr; }
   /// Whether the run ends at this instant: converged (if the scenario stops on convergence) or
   /// its end reached — the last fixed step (lock-step) or t_max (real time). Same rule as
   /// core::Simulate, so a lock-step run ends on the same step.
@@ -59,7 +52,7 @@ class RunObserver {
   core::LyapunovFunction L_;
   dds::StateFilter filter_;
   runtime::StepAssembler steps_;
-  std::map<int, runtime::RobotSample> latest_;
+  std::optional<runtime::RowAligner> rows_;
 };
 
 }  // namespace mocam::services

@@ -271,10 +271,21 @@ ControlReaders::ControlReaders(std::shared_ptr<dds::Participant> participant, In
   }
 }
 
-dds::TopicQos StateQosForRun(const dds::RunSettings& run) {
+dds::TopicQos StateQosForRun(const dds::RunSettings& run, StateReaderUse use) {
+  namespace fdds = eprosima::fastdds::dds;
   dds::StateQosOptions options;
   options.deadline = run.stale_timeout;
   dds::TopicQos qos = dds::RobotStateQos(options);
+  if (run.mode == dds::RunMode::kRealtime && use == StateReaderUse::kControl) {
+    // A reliable reader delivers in order: one lost sample holds back every newer one until
+    // the writer's next heartbeat repairs it (100 ms), and the controller would act on a state
+    // that old (L rose in real-time runs under message loss, docs/RELIABILITY.md). Best effort
+    // hands it the newest sample that arrived, as ROS 2's sensor-data profile does; the
+    // requested policies (best effort, volatile) are below the offered ones, so it matches the
+    // same writers as the reliable watchers, which still receive every sample.
+    qos.reader.reliability().kind = fdds::BEST_EFFORT_RELIABILITY_QOS;
+    qos.reader.durability().kind = fdds::VOLATILE_DURABILITY_QOS;
+  }
   if (run.mode == dds::RunMode::kLockstep) {
     // Every stage sample must reach every reader, the recorder and the coordinator included.
     //  * Writers: keep last 1024, transient local, so that a reader matched a moment late (or
@@ -288,10 +299,19 @@ dds::TopicQos StateQosForRun(const dds::RunSettings& run) {
     //  * The recorder reports its progress and agents stay within RecorderWindow of it, so no
     //    writer ever drops a sample the recorder has not received (before this, a loaded
     //    recorder lost samples for good: docs/DDS.md).
+    //  * Repair at once: every agent waits for each stage sample of its peers, so a lost one
+    //    stalls the run until it is repaired. The writer heartbeats every 10 ms while a sample
+    //    is unacknowledged (not 100 ms: under 10 % message loss a lock-step run took 23 times
+    //    as long as without, docs/RELIABILITY.md), and neither side delays its answer to a
+    //    heartbeat or an acknack (Fast DDS: 5 ms each, to merge answers to many peers).
     constexpr std::int32_t kDepth = 1024;
-    qos.writer.history().kind = eprosima::fastdds::dds::KEEP_LAST_HISTORY_QOS;
+    qos.writer.reliable_writer_qos().times.heartbeatPeriod =
+        dds::ToDuration(std::chrono::milliseconds(10));
+    qos.writer.reliable_writer_qos().times.nackResponseDelay = dds::ToDuration({});
+    qos.reader.reliable_reader_qos().times.heartbeatResponseDelay = dds::ToDuration({});
+    qos.writer.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
     qos.writer.history().depth = kDepth;
-    qos.reader.history().kind = eprosima::fastdds::dds::KEEP_ALL_HISTORY_QOS;
+    qos.reader.history().kind = fdds::KEEP_ALL_HISTORY_QOS;
     for (auto* limits : {&qos.writer.resource_limits(), &qos.reader.resource_limits()}) {
       limits->max_samples = kDepth;
       limits->max_instances = 1;

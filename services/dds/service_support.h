@@ -191,10 +191,17 @@ class ControlReaders {
   std::unique_ptr<dds::Reader<msg::ProcessStatus>> status_reader;
 };
 
-/// State topic QoS for a run. Lock-step: every stage sample must reach every reader (reliable,
-/// transient local, deep writer history, keep-all bounded reader history; the recorder paces
-/// the agents, runtime::RecorderWindow). Real time: the latest state matters.
-dds::TopicQos StateQosForRun(const dds::RunSettings& run);
+/// Who reads a state topic: a watcher that needs every sample (coordinator, recorder), or a
+/// robot's controller.
+enum class StateReaderUse { kWatch, kControl };
+
+/// State topic QoS for a run (the writer side is the same for every use). Lock-step: every
+/// stage sample must reach every reader (reliable, transient local, deep writer history,
+/// keep-all bounded reader history, fast repair; the recorder paces the agents,
+/// runtime::RecorderWindow). Real time: watchers read reliably; a controller reads best effort,
+/// the newest state that arrived, never one held back behind a lost one.
+dds::TopicQos StateQosForRun(const dds::RunSettings& run,
+                             StateReaderUse use = StateReaderUse::kWatch);
 
 /// Waits for a valid scenario (converted and checked with core::ValidateScenario); a bad one is
 /// logged and ignored. Other events that arrive meanwhile are appended to `pending` in order.
