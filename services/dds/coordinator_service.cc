@@ -176,7 +176,7 @@ class Coordinator {
         if (!observer_.OnWriterLost(*lost) || !end_reason_.empty()) continue;
         const std::string& id = lost->topic_robot_id;
         Log("robot " + id + " lost (its state writer is gone)");
-        if (started_) resume_.OnLost(id, Clock::now());
+        if (started_) resume_.OnLost(id, lost->writer, Clock::now());
       }
     }
   }

@@ -14,10 +14,12 @@ void ResumeServer::Keep(const StateArrival& arrival) {
   if (robot < 0) return;
   auto it = history_.try_emplace(robot, run_.run.mode == dds::RunMode::kLockstep).first;
   it->second.Keep(FromWire(dds::FromMessage(arrival.data), robot));
+  last_writer_[robot] = arrival.meta.writer;
 }
 
-void ResumeServer::OnLost(const std::string& id, std::chrono::steady_clock::time_point now) {
-  lost_.try_emplace(id, Lost{now});
+void ResumeServer::OnLost(const std::string& id, const dds::Guid& writer,
+                          std::chrono::steady_clock::time_point now) {
+  lost_.try_emplace(id, Lost{writer, now});
 }
 
 void ResumeServer::Serve(std::chrono::steady_clock::time_point now,
@@ -28,8 +30,13 @@ void ResumeServer::Serve(std::chrono::steady_clock::time_point now,
     const std::string& id = it->first;
     Lost& lost = it->second;
     if (is_back(id)) {
-      Log("robot " + id + " resumed (a new source publishes; " + std::to_string(lost.served) +
-          " resume point(s) served)");
+      // The same writer speaking again was cut off or stalled, not restarted: it never asks
+      // for the resume points (an agent takes one only when it starts).
+      const auto w = last_writer_.find(RobotIndex(run_.scenario, id));
+      const bool same = w != last_writer_.end() && w->second == lost.writer;
+      Log("robot " + id + " resumed (" +
+          (same ? "the same source speaks again" : "a new source publishes") + "; " +
+          std::to_string(lost.served) + " resume point(s) served)");
       it = lost_.erase(it);
       continue;
     }

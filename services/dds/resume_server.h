@@ -26,8 +26,9 @@ class ResumeServer {
 
   /// An admitted state sample.
   void Keep(const StateArrival& arrival);
-  /// The source of robot `id` was lost at `now`.
-  void OnLost(const std::string& id, std::chrono::steady_clock::time_point now);
+  /// The source of robot `id`, DataWriter `writer`, was lost at `now`.
+  void OnLost(const std::string& id, const dds::Guid& writer,
+              std::chrono::steady_clock::time_point now);
   /// Publishes resume points of the robots still lost (`is_back(id)`: a new source delivers);
   /// `recorder_first_missing`: the first step the recorder lacks (0: no report yet).
   void Serve(std::chrono::steady_clock::time_point now, std::uint64_t recorder_first_missing,
@@ -35,6 +36,7 @@ class ResumeServer {
 
  private:
   struct Lost {
+    dds::Guid writer;  // the lost source
     std::chrono::steady_clock::time_point since;
     std::chrono::steady_clock::time_point published{};
     std::uint64_t served = 0;
@@ -43,6 +45,7 @@ class ResumeServer {
   std::shared_ptr<dds::Participant> participant_;
   const dds::ScenarioAndRun& run_;
   std::map<int, runtime::ResumeHistory> history_;
+  std::map<int, dds::Guid> last_writer_;  // of each robot's latest admitted sample
   std::map<std::string, Lost> lost_;
   std::map<std::string, std::unique_ptr<StateWriter>> writers_;  // created at the first loss
 };

@@ -154,6 +154,12 @@ cleanup() {
   done
   local leftover; leftover=$(comm -13 <(echo "$SHM_BEFORE") <(ls /dev/shm | sort) | in_use_by_others || true)
   if [[ -n $leftover ]]; then
+    # Only what stays: another job's process starting at this instant has a file in /dev/shm
+    # for a moment (glibc's sem_open makes sem.XXXXXX and renames it), not ours.
+    sleep 1
+    leftover=$(for f in $leftover; do [[ -e /dev/shm/$f ]] && echo "$f"; done | in_use_by_others || true)
+  fi
+  if [[ -n $leftover ]]; then
     echo "FAIL: files left in /dev/shm: $(echo $leftover)" >&2
     status=1
   fi
