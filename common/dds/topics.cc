@@ -32,6 +32,12 @@ std::string RobotStateTopic(std::string_view robot_id) {
   return topic;
 }
 
+std::string RobotStageTopic(std::string_view robot_id) {
+  std::string topic = RobotStateTopic(robot_id);
+  topic.replace(topic.size() - kStateSuffix.size(), kStateSuffix.size(), "/stage");
+  return topic;
+}
+
 std::string RobotResumeTopic(std::string_view robot_id) {
   std::string topic = RobotStateTopic(robot_id);
   topic.replace(topic.size() - kStateSuffix.size(), kStateSuffix.size(), "/resume");

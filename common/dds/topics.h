@@ -31,6 +31,12 @@ bool IsValidRobotId(std::string_view id);
 /// `rt/mocam/robot/<robot_id>/state`. Throws std::invalid_argument unless IsValidRobotId.
 std::string RobotStateTopic(std::string_view robot_id);
 
+/// `rt/mocam/robot/<robot_id>/stage`: lock-step only, the robot's RK4 stage points X^{n,s},
+/// s = 1..3, which only the robots that need it read; its committed states x_n (s = 0) go on
+/// the state topic, which the coordinator and the recorder read. Throws std::invalid_argument
+/// unless IsValidRobotId.
+std::string RobotStageTopic(std::string_view robot_id);
+
 /// `rt/mocam/robot/<robot_id>/resume`: the coordinator → a restarted agent of that robot, the
 /// committed state to resume from (RobotState; reliable, transient local, keep last 1).
 /// Throws std::invalid_argument unless IsValidRobotId.

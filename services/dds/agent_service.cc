@@ -40,12 +40,14 @@ class Agent {
         inbox_(inbox),
         writer_(participant, scenario_, robot, run_.run.run_id, qos_, lockstep_),
         filter_(scenario_, {run_.run.run_id, run_.run.stale_timeout, {}}),
+        stage_filter_(scenario_, {run_.run.run_id, run_.run.stale_timeout, {}}),
         window_(lockstep_ && run_.run.recorded),
         recorder_name_(dds::ParticipantName({dds::ProcessRole::kRecorder, "", ""})) {
     for (int i : L_.RequiredRobots(robot)) {
       if (i != robot) peers_.push_back(i);
     }
-    readers_ = std::make_unique<StateReaders>(participant, scenario_, peers_, qos_, inbox_);
+    readers_ = std::make_unique<StateReaders>(participant, scenario_, peers_, qos_, inbox_,
+                                              /*stages=*/lockstep_);
     dds::Reader<msg::RobotState>::Callbacks resume;
     resume.on_sample = [inbox](const msg::RobotState& data, const dds::SampleMeta& meta) {
       inbox->Push(ResumeArrival{data, meta});
@@ -58,9 +60,11 @@ class Agent {
   bool Handle(InboxEvent& event) {
     if (auto* a = std::get_if<StateArrival>(&event)) {
       const dds::RobotStateSample wire = dds::FromMessage(a->data);
-      const dds::Admission verdict = filter_.Admit(wire, dds::ToOrigin(a->meta, a->topic_robot_id));
+      // Each topic of a robot (state, stage) has its own writer, hence its own source.
+      dds::StateFilter& filter = a->stage_topic ? stage_filter_ : filter_;
+      const dds::Admission verdict = filter.Admit(wire, dds::ToOrigin(a->meta, a->topic_robot_id));
       if (!verdict.accepted()) {
-        NoteRejection(*verdict.rejected, a->topic_robot_id);
+        NoteRejection(*verdict.rejected, a->topic_robot_id, a->stage_topic);
         return true;
       }
       const int robot = RobotIndex(scenario_, wire.robot_id);
@@ -75,13 +79,18 @@ class Agent {
       return true;
     }
     if (auto* lost = std::get_if<WriterLost>(&event)) {
-      // Only the loss of the robot's bound source matters (not of a rejected impostor's).
+      // Only the loss of the robot's bound source matters (not of a rejected impostor's); the
+      // state topic's writer is lost with the stage topic's and reports it.
+      if (lost->stage_topic) {
+        stage_filter_.OnWriterLost(lost->writer);
+        return true;
+      }
       if (filter_.OnWriterLost(lost->writer)) {
         Log("lost the state writer of " + lost->topic_robot_id + " (liveliness)");
         if (started_) {
           status_->Publish(msg::PROCESS_HOLDING,
                            "lost the state of " + lost->topic_robot_id + " (its writer is gone)",
-                           lockstep_agent_ ? lockstep_agent_->step() : 0, filter_.rejected());
+                           lockstep_agent_ ? lockstep_agent_->step() : 0, Rejected());
         }
       }
       return true;
@@ -208,7 +217,7 @@ class Agent {
         if (holding) {
           holding = false;
           Log("resumed at step " + std::to_string(lockstep_agent_->step()));
-          status_->Publish(msg::PROCESS_RUNNING, "", lockstep_agent_->step(), filter_.rejected());
+          status_->Publish(msg::PROCESS_RUNNING, "", lockstep_agent_->step(), Rejected());
         }
       } else if (lockstep_agent_->outside_domain()) {
         status_->Publish(msg::PROCESS_FAILED, "state outside the domain D of L");
@@ -258,8 +267,7 @@ class Agent {
           why << ")";
         }
         Log("holding: " + why.str());
-        status_->Publish(msg::PROCESS_HOLDING, why.str(), lockstep_agent_->step(),
-                         filter_.rejected());
+        status_->Publish(msg::PROCESS_HOLDING, why.str(), lockstep_agent_->step(), Rejected());
       }
       writer_.AssertAlive();
       inbox_->WaitAndDrain(now + milliseconds(50), &events);
@@ -282,6 +290,7 @@ class Agent {
     status_->Publish(msg::PROCESS_RUNNING);
     Clock::time_point next = start + period;
     bool holding = false;
+    bool published_past_t_max = false;
     std::uint64_t periods = 0;
     std::uint64_t missed = 0;
     std::vector<InboxEvent> events;
@@ -292,10 +301,15 @@ class Agent {
       const Clock::time_point now = Clock::now();
       if (now < next) continue;
       const double t_s = std::chrono::duration<double>(now - start).count() * run_.run.time_scale;
-      if (t_s > scenario_.integration.t_max_s) {
-        next = now + period;  // past t_max: keep still, wait for the coordinator's end
+      // Past t_max: keep still and wait for the coordinator's end, but only after one period at
+      // or past t_max has been published. The coordinator ends a run that has not converged on
+      // its row at t_max (runtime::RowAligner), which needs every robot's sample at or after
+      // t_max; without it, such a run never ended (seen with tests/bench/scale_bench teams).
+      if (published_past_t_max) {
+        next = now + period;
         continue;
       }
+      published_past_t_max = t_s >= scenario_.integration.t_max_s;
       const runtime::RealtimeAgent::Tick tick = agent.Step(
           [&](int peer) -> std::optional<runtime::PeerState> {
             const auto it = latest_.find(peer);
@@ -314,7 +328,7 @@ class Agent {
         holding = tick.holding;
         Log(holding ? "holding: " + tick.reason : "resumed");
         status_->Publish(holding ? msg::PROCESS_HOLDING : msg::PROCESS_RUNNING, tick.reason,
-                         tick.sample.step, filter_.rejected());
+                         tick.sample.step, Rejected());
       }
       ++periods;
       if (now > next + period) {
@@ -337,7 +351,7 @@ class Agent {
       Log("warning: not every reader acknowledged the last states within 5 s");
     }
     status_->Publish(status == 0 ? msg::PROCESS_DONE : msg::PROCESS_FAILED,
-                     status == 0 ? "" : "run ended without success", 0, filter_.rejected());
+                     status == 0 ? "" : "run ended without success", 0, Rejected());
     ReportRejections();
     return status;
   }
@@ -431,20 +445,29 @@ class Agent {
     return ok;
   }
 
-  void NoteRejection(dds::RejectCause cause, const std::string& topic_robot) {
-    const std::uint64_t n = filter_.rejected(cause);
+  void NoteRejection(dds::RejectCause cause, const std::string& topic_robot, bool stage_topic) {
+    const std::uint64_t n = (stage_topic ? stage_filter_ : filter_).rejected(cause);
     if (n == 1 || n == 10 || n == 100 || n % 1000 == 0) {
-      Log(std::string("rejected ") + std::to_string(n) + " sample(s) on the state topic of " +
-          topic_robot + ": " + dds::ToString(cause));
+      Log(std::string("rejected ") + std::to_string(n) + " sample(s) on the " +
+          (stage_topic ? "stage" : "state") + " topic of " + topic_robot + ": " +
+          dds::ToString(cause));
     }
+  }
+
+  /// Rejected peer samples by cause, both topics.
+  dds::RejectCounts Rejected() const {
+    dds::RejectCounts sum = filter_.rejected();
+    for (std::size_t c = 0; c < dds::kNumRejectCauses; ++c) sum[c] += stage_filter_.rejected()[c];
+    return sum;
   }
 
   void ReportRejections() const {
     std::ostringstream out;
-    out << "admitted " << filter_.accepted() << " peer samples";
+    out << "admitted " << filter_.accepted() + stage_filter_.accepted() << " peer samples";
+    const dds::RejectCounts rejected = Rejected();
     for (std::size_t c = 0; c < dds::kNumRejectCauses; ++c) {
-      if (filter_.rejected()[c] > 0) {
-        out << ", rejected " << filter_.rejected()[c] << " "
+      if (rejected[c] > 0) {
+        out << ", rejected " << rejected[c] << " "
             << dds::ToString(static_cast<dds::RejectCause>(c));
       }
     }
@@ -461,7 +484,8 @@ class Agent {
   StatusWriter* status_;
   Inbox* inbox_;
   StateWriter writer_;
-  dds::StateFilter filter_;
+  dds::StateFilter filter_;        // the peers' state topics
+  dds::StateFilter stage_filter_;  // their stage topics (lock-step)
   std::vector<int> peers_;
   std::unique_ptr<StateReaders> readers_;
   std::unique_ptr<runtime::LockstepAgent> lockstep_agent_;

@@ -189,9 +189,16 @@ class Coordinator {
       bool all = state_readers_->AllMatched();
       for (const std::string& name : expected_) all = all && ready_.count(name) > 0;
       if (all) {
+        // The steady clock (CLOCK_MONOTONIC, one clock for every process of a host) lets a
+        // script on this host count from when it started the processes, whatever the delay of
+        // the line through the launcher (tests/bench/scale_bench).
+        const Clock::time_point now = Clock::now();
+        char steady[48];
+        std::snprintf(steady, sizeof steady, " (steady clock %.3f s)",
+                      std::chrono::duration<double>(now.time_since_epoch()).count());
         Log("ready check passed after " +
-            std::to_string(std::chrono::duration_cast<milliseconds>(Clock::now() - t0).count()) +
-            " ms");
+            std::to_string(std::chrono::duration_cast<milliseconds>(now - t0).count()) + " ms" +
+            steady);
         return true;
       }
     }

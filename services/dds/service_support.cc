@@ -15,6 +15,29 @@ namespace {
 
 std::size_t U(int i) { return static_cast<std::size_t>(i); }
 
+/// Process status QoS (dds::ProcessStatusQos) with liveliness where it is watched. Only the
+/// recorder's status writer is (a lock-step agent stops waiting for a recorder whose writer is
+/// lost, ProcessLost; a robot's loss is seen on its state topic), so only it keeps the
+/// automatic 500 ms lease; every other writer offers an infinite one, and readers request an
+/// infinite one (an offered lease must not exceed the requested: the recorder's still matches,
+/// and a reader watches each writer at the lease that writer offers).
+/// Why (docs/PERFORMANCE.md, "Scale on one host"): automatic liveliness is asserted per
+/// participant, by the builtin WLP writer, to every discovered participant, every half lease:
+/// with a 500 ms lease on every process that is 4 × P × (P − 1) reliable WLP messages per
+/// second for P processes on a domain, plus their heartbeats and acknacks, all over UDP. It was
+/// most of the discovery traffic (measured: 85 % of the RTPS submessages on lo with 34
+/// processes), and with 66 or 102 processes on 2 cores the socket buffers overflowed and
+/// discovery did not finish within the coordinator's 60 s.
+dds::TopicQos StatusQos(std::optional<dds::ProcessRole> writer_role) {
+  dds::TopicQos q = dds::ProcessStatusQos();
+  q.reader.liveliness().lease_duration = eprosima::fastrtps::c_TimeInfinite;
+  if (writer_role != dds::ProcessRole::kRecorder) {
+    q.writer.liveliness().lease_duration = eprosima::fastrtps::c_TimeInfinite;
+    q.writer.liveliness().announcement_period = eprosima::fastrtps::c_TimeInfinite;
+  }
+  return q;
+}
+
 }  // namespace
 
 void AddDdsOptions(CLI::App& app, DdsCliOptions* options) {
@@ -107,9 +130,14 @@ StateWriter::StateWriter(std::shared_ptr<dds::Participant> participant,
       run_id_(run_id),
       lockstep_(lockstep),
       incarnation_(dds::RandomIncarnation()),
-      writer_(std::move(participant),
+      writer_(participant,
               topic.empty() ? dds::RobotStateTopic(RobotIds(scenario)[U(robot)]) : topic,
-              qos.writer) {}
+              qos.writer) {
+  if (lockstep && topic.empty()) {
+    stage_writer_ = std::make_unique<dds::Writer<msg::RobotState>>(
+        std::move(participant), dds::RobotStageTopic(RobotIds(scenario)[U(robot)]), qos.writer);
+  }
+}
 
 void StateWriter::AssertAlive() {
   // A third of the 300 ms lease (dds::StateQosOptions::liveliness_lease).
@@ -118,6 +146,7 @@ void StateWriter::AssertAlive() {
   if (now - asserted_ < kAssertEvery) return;
   asserted_ = now;
   writer_.AssertLiveliness();
+  if (stage_writer_) stage_writer_->AssertLiveliness();
 }
 
 bool StateWriter::Publish(const runtime::RobotSample& sample, dds::Health health,
@@ -130,8 +159,8 @@ bool StateWriter::Publish(const runtime::RobotSample& sample, dds::Health health
   w.health = health;
   w.reason = reason.substr(0, 128);
   msg::RobotState message = dds::ToMessage(w);
-  const auto code =
-      writer_.get()->write(&message, eprosima::fastrtps::rtps::c_InstanceHandle_Unknown);
+  dds::Writer<msg::RobotState>& to = stage_writer_ && sample.stage != 0 ? *stage_writer_ : writer_;
+  const auto code = to.get()->write(&message, eprosima::fastrtps::rtps::c_InstanceHandle_Unknown);
   return code == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK;
 }
 
@@ -140,7 +169,7 @@ StatusWriter::StatusWriter(std::shared_ptr<dds::Participant> participant, dds::P
     : name_(participant->name()),
       role_(role),
       robot_id_(std::move(robot_id)),
-      writer_(participant, std::string(dds::kProcessStatusTopic), dds::ProcessStatusQos().writer) {}
+      writer_(participant, std::string(dds::kProcessStatusTopic), StatusQos(role).writer) {}
 
 void StatusWriter::Publish(std::uint8_t state, const std::string& reason, std::uint64_t step,
                            const dds::RejectCounts& rejected) {
@@ -177,34 +206,44 @@ void Inbox::WaitAndDrain(std::chrono::steady_clock::time_point deadline,
 
 StateReaders::StateReaders(std::shared_ptr<dds::Participant> participant,
                            const core::Scenario& scenario, const std::vector<int>& robots,
-                           const dds::TopicQos& qos, Inbox* inbox) {
+                           const dds::TopicQos& qos, Inbox* inbox, bool stages) {
   const std::vector<std::string> all = RobotIds(scenario);
   for (int i : robots) {
-    const std::string id = all[U(i)];
-    ids_.push_back(id);
-    dds::Reader<msg::RobotState>::Callbacks callbacks;
-    callbacks.on_sample = [inbox, id](const msg::RobotState& data, const dds::SampleMeta& meta) {
-      inbox->Push(StateArrival{data, meta, id});
-    };
-    // A killed process shows as lost liveliness, a clean exit as unmatched: both lose the writer.
-    // Counted over every writer of the topic, bad ones included (a flood overruns its own
-    // writer's history); logged at 1, 10, 100 and every 1000 so a flood cannot flood the log.
-    callbacks.on_sample_lost = [id](const eprosima::fastdds::dds::SampleLostStatus& s) {
-      const auto before = static_cast<std::int64_t>(s.total_count - s.total_count_change);
-      const auto now = static_cast<std::int64_t>(s.total_count);
-      const bool crossed = (before < 1 && now >= 1) || (before < 10 && now >= 10) ||
-                           (before < 100 && now >= 100) || (before / 1000 < now / 1000);
-      if (crossed) {
-        Log("DDS reports " + std::to_string(now) + " sample(s) lost in all on the state topic of " +
-            id);
-      }
-    };
-    callbacks.on_writer_lost = [inbox, id](const dds::Guid& writer) {
-      inbox->Push(WriterLost{writer, id});
-    };
-    readers_.push_back(std::make_unique<dds::Reader<msg::RobotState>>(
-        participant, dds::RobotStateTopic(id), qos.reader, std::move(callbacks)));
+    for (const bool stage_topic : {false, true}) {
+      if (stage_topic && !stages) continue;
+      const std::string& id = all[U(i)];
+      ids_.push_back(id);
+      const std::string topic = stage_topic ? dds::RobotStageTopic(id) : dds::RobotStateTopic(id);
+      readers_.push_back(std::make_unique<dds::Reader<msg::RobotState>>(
+          participant, topic, qos.reader, ReaderCallbacks(id, stage_topic, inbox)));
+    }
   }
+}
+
+dds::Reader<msg::RobotState>::Callbacks StateReaders::ReaderCallbacks(const std::string& id,
+                                                                      bool stage_topic,
+                                                                      Inbox* inbox) {
+  dds::Reader<msg::RobotState>::Callbacks callbacks;
+  callbacks.on_sample = [inbox, id, stage_topic](const msg::RobotState& data,
+                                                 const dds::SampleMeta& meta) {
+    inbox->Push(StateArrival{data, meta, id, stage_topic});
+  };
+  // Counted over every writer of the topic, bad ones included (a flood overruns its own
+  // writer's history); logged at 1, 10, 100 and every 1000 so a flood cannot flood the log.
+  const std::string what = (stage_topic ? "stage topic of " : "state topic of ") + id;
+  callbacks.on_sample_lost = [what](const eprosima::fastdds::dds::SampleLostStatus& s) {
+    const auto before = static_cast<std::int64_t>(s.total_count - s.total_count_change);
+    const auto now = static_cast<std::int64_t>(s.total_count);
+    const bool crossed = (before < 1 && now >= 1) || (before < 10 && now >= 10) ||
+                         (before < 100 && now >= 100) || (before / 1000 < now / 1000);
+    if (crossed)
+      Log("DDS reports " + std::to_string(now) + " sample(s) lost in all on the " + what);
+  };
+  // A killed process shows as lost liveliness, a clean exit as unmatched: both lose the writer.
+  callbacks.on_writer_lost = [inbox, id, stage_topic](const dds::Guid& writer) {
+    inbox->Push(WriterLost{writer, id, stage_topic});
+  };
+  return callbacks;
 }
 
 bool StateReaders::AllMatched() const {
@@ -266,7 +305,7 @@ ControlReaders::ControlReaders(std::shared_ptr<dds::Participant> participant, In
       inbox->Push(ProcessLost{name});
     };
     status_reader = std::make_unique<dds::Reader<msg::ProcessStatus>>(
-        participant, std::string(dds::kProcessStatusTopic), dds::ProcessStatusQos().reader,
+        participant, std::string(dds::kProcessStatusTopic), StatusQos(std::nullopt).reader,
         std::move(c));
   }
 }

@@ -64,7 +64,11 @@ runtime::RobotSample FromWire(const dds::RobotStateSample& wire, int robot);
 class StateWriter {
  public:
   /// `topic`: the robot's state topic unless given (the coordinator publishes resume points
-  /// with the same header fields on dds::RobotResumeTopic).
+  /// with the same header fields on dds::RobotResumeTopic). A lock-step writer of the state
+  /// topic publishes committed states (stage 0) there and stage points 1..3 on the robot's
+  /// stage topic, so that the coordinator and the recorder, which use committed states only,
+  /// do not receive three of every four samples (docs/DDS.md). One sequence counter for both:
+  /// each topic's sequence numbers increase.
   StateWriter(std::shared_ptr<dds::Participant> participant, const core::Scenario& scenario,
               int robot, std::uint64_t run_id, const dds::TopicQos& qos, bool lockstep,
               const std::string& topic = "");
@@ -79,7 +83,8 @@ class StateWriter {
   /// Waits until every matched reader has acknowledged every sample (so that an agent leaving
   /// at the end does not take its last states with it); false on timeout.
   bool WaitForAcknowledgments(std::chrono::milliseconds timeout) {
-    return writer_.WaitForAcknowledgments(timeout);
+    const bool stages = !stage_writer_ || stage_writer_->WaitForAcknowledgments(timeout);
+    return writer_.WaitForAcknowledgments(timeout) && stages;
   }
 
  private:
@@ -90,6 +95,7 @@ class StateWriter {
   std::uint64_t sequence_ = 0;
   std::chrono::steady_clock::time_point asserted_{};
   dds::Writer<msg::RobotState> writer_;
+  std::unique_ptr<dds::Writer<msg::RobotState>> stage_writer_;  // lock-step state writer only
 };
 
 /// Publishes this process's ProcessStatus.
@@ -119,11 +125,13 @@ struct StateArrival {
   msg::RobotState data;
   dds::SampleMeta meta;
   std::string topic_robot_id;
+  bool stage_topic = false;  ///< came on the robot's stage topic, not its state topic
 };
 /// A writer of a robot's state topic lost liveliness (killed process, cut link).
 struct WriterLost {
   dds::Guid writer;
   std::string topic_robot_id;
+  bool stage_topic = false;  ///< a writer of the robot's stage topic
 };
 
 /// A resume point on this agent's dds::RobotResumeTopic, as it arrived.
@@ -154,18 +162,23 @@ class Inbox {
   std::deque<InboxEvent> queue_;
 };
 
-/// Readers of the state topics of `robots`, each feeding `inbox`.
+/// Readers of the state topics of `robots` and, with `stages` (a lock-step agent), of their
+/// stage topics (dds::RobotStageTopic), each feeding `inbox`.
 class StateReaders {
  public:
   StateReaders(std::shared_ptr<dds::Participant> participant, const core::Scenario& scenario,
-               const std::vector<int>& robots, const dds::TopicQos& qos, Inbox* inbox);
+               const std::vector<int>& robots, const dds::TopicQos& qos, Inbox* inbox,
+               bool stages = false);
   /// True once every reader is matched with at least one writer.
   bool AllMatched() const;
   /// Ids of the robots whose readers have no writer matched.
   std::vector<std::string> Unmatched() const;
 
  private:
-  std::vector<std::string> ids_;
+  static dds::Reader<msg::RobotState>::Callbacks ReaderCallbacks(const std::string& id,
+                                                                 bool stage_topic, Inbox* inbox);
+
+  std::vector<std::string> ids_;  // of each reader's robot
   std::vector<std::unique_ptr<dds::Reader<msg::RobotState>>> readers_;
 };
 

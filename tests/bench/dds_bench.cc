@@ -1155,15 +1155,16 @@ int RunThroughput(const ThroughputOptions& o) {
   // The bounds. Latency (the issue's): a stage of a coupled team is one round trip (robot i's
   // stage point out, its peer's, computed from it, back), so a step takes >= 4 bare round trips.
   const double latency_bound = pb.p50 > 0 ? 1e6 / (4.0 * pb.p50) : 0.0;
-  // CPU: every stage sample is delivered to every robot that needs it, to the recorder and to
-  // the coordinator; on `cores` cores a stage takes >= deliveries x (bare CPU per delivery) /
-  // cores.
+  // CPU: every stage sample is delivered to every robot that needs it, and each committed state
+  // (one sample in four: the state topic; stage points go on the stage topic) to the recorder
+  // and the coordinator; on `cores` cores a stage takes >= deliveries x (bare CPU per delivery)
+  // / cores.
   const core::LyapunovFunction L(scenario);
-  int deliveries = 0;
+  double deliveries = 0;
   for (int j = 0; j < robots; ++j) {
     for (int i : L.RequiredRobots(j)) deliveries += i != j ? 1 : 0;
   }
-  deliveries += 2 * robots;
+  deliveries += 2.0 * robots / 4.0;
   const double cores = static_cast<double>(sysconf(_SC_NPROCESSORS_ONLN));
   const double bare_cpu_per_delivery_us = bare_runs ? bare_cpu / bare_runs / 2.0 : 0.0;
   const double mocam_cpu_per_delivery_us = mocam_runs ? mocam_cpu / mocam_runs / 2.0 : 0.0;
@@ -1207,7 +1208,7 @@ int RunThroughput(const ThroughputOptions& o) {
   std::printf("  latency bound 1/(4 x bare rtt p50) = %.1f steps/s: measured %.1f%% (target >= 70%%)"
               " -> %s\n",
               latency_bound, 100 * share_latency, share_latency >= 0.7 ? "met" : "NOT met");
-  std::printf("  CPU bound %g cores / (4 x %d deliveries per stage x %.1f us bare CPU per delivery)"
+  std::printf("  CPU bound %g cores / (4 x %g deliveries per stage x %.1f us bare CPU per delivery)"
               " = %.1f steps/s\n",
               cores, deliveries, bare_cpu_per_delivery_us, cpu_bound);
   std::printf("  min of the two = %.1f steps/s: measured %.1f%% -> %s\n", bound, 100 * share,

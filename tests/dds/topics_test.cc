@@ -15,6 +15,14 @@ TEST(Topics, StateTopicPerRobot) {
   EXPECT_FALSE(RobotIdOfStateTopic("rt/mocam/scenario").has_value());
 }
 
+TEST(Topics, StageAndResumeTopicsPerRobotAreNotStateTopics) {
+  EXPECT_EQ(RobotStageTopic("r1"), "rt/mocam/robot/r1/stage");
+  EXPECT_EQ(RobotResumeTopic("hunter_3"), "rt/mocam/robot/hunter_3/resume");
+  EXPECT_FALSE(RobotIdOfStateTopic(RobotStageTopic("r1")).has_value());
+  EXPECT_FALSE(RobotIdOfStateTopic(RobotResumeTopic("r1")).has_value());
+  EXPECT_THROW(RobotStageTopic("1r"), std::invalid_argument);
+}
+
 TEST(Topics, RobotIdsAreRos2NameTokens) {
   for (const char* ok : {"a", "r1", "Prey_2", "x_"}) EXPECT_TRUE(IsValidRobotId(ok)) << ok;
   for (const char* bad : {"", "1r", "_r", "r-1", "r 1", "r/1", "r.1", "é"}) {

@@ -65,14 +65,15 @@ mocam_integration_test(fault_coordinator_kill_lockstep SCRIPT fault_coordinator_
 # runs the same scenario without loss as the baseline of its figures. Domains 220..223, fixed, so
 # that tests added above do not move them onto a domain another build's test may be using.
 set(MOCAM_IT_DOMAIN 219)
-set(loss_run_timeout_10 1500)  # s, the lock-step run with loss (about 700 s measured here)
-set(loss_run_timeout_30 4800)  # s (about 1,700 s estimated: t = 56 s of 82 s after 19 min)
+# The lock-step run with loss, s: measured 91 s (10 %) and 556 s (30 %) with the machine at load
+# average 45-99 from another job, against 34-39 s without loss.
+set(loss_run_timeout_10 900)
+set(loss_run_timeout_30 1800)
 foreach(percent 10 30)
   mocam_integration_test(fault_message_loss_${percent}_lockstep SCRIPT fault_message_loss.sh
     ARGS ${S}/paper-scenario-2.yaml lockstep ${percent}
     ENV MOCAM_RELIABILITY_DIR=${MOCAM_RELIABILITY_DIR} RUN_TIMEOUT_S=${loss_run_timeout_${percent}})
-  # Lock-step pays every lost message with a repair (heartbeat period 100 ms): slow, see
-  # docs/RELIABILITY.md.
+  # Lock-step pays every lost message with a repair (heartbeat period 10 ms), docs/RELIABILITY.md.
   math(EXPR loss_test_timeout "2 * ${loss_run_timeout_${percent}} + 300")
   set_tests_properties(integration.fault_message_loss_${percent}_lockstep PROPERTIES
     TIMEOUT ${loss_test_timeout})
@@ -80,12 +81,8 @@ foreach(percent 10 30)
     ARGS ${S}/paper-scenario-2.yaml realtime ${percent} --time-scale 5 --rate 50
     ENV MOCAM_RELIABILITY_DIR=${MOCAM_RELIABILITY_DIR})
 endforeach()
-# Off in the default run (docs/RELIABILITY.md, "Messages lost"): the lock-step runs take ~10 min
-# (10 %) and ~30 min (30 %) here, and the real-time runs fail intermittently on defects of the
-# services under loss (final messages not acknowledged before exit, the recorder's last real-time
-# row) and on L rising while agents act on states delayed by repairs. Configure with
-# -DMOCAM_MESSAGE_LOSS_TESTS=ON to run them.
-option(MOCAM_MESSAGE_LOSS_TESTS "enable the message-loss fault tests (slow)" OFF)
+# On by default; -DMOCAM_MESSAGE_LOSS_TESTS=OFF skips them (the lock-step 30 % run takes minutes).
+option(MOCAM_MESSAGE_LOSS_TESTS "enable the message-loss fault tests (slow)" ON)
 if(NOT MOCAM_MESSAGE_LOSS_TESTS)
   foreach(percent 10 30)
     set_tests_properties(integration.fault_message_loss_${percent}_lockstep
