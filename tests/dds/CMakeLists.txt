@@ -24,6 +24,10 @@ foreach(name participant_test pubsub_test)
   mocam_add_test(${name} SOURCES ${name}.cc LIBS mocam_dds_test_support LABELS dds)
 endforeach()
 
+# The services' state readers and writers (services/dds/service_support.h).
+mocam_add_test(state_topics_test SOURCES state_topics_test.cc
+               LIBS mocam_dds_test_support mocam_services LABELS dds)
+
 add_executable(dds_test_child dds_test_child.cc)
 target_link_libraries(dds_test_child PRIVATE mocam_dds mocam_warnings)
 set_target_properties(dds_test_child PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)

@@ -29,6 +29,8 @@ enum TestDomain : int {
   kDomainKillAndRestart = 156,
   kDomainDiscoveryServer = 157,
   kDomainSocketsConfined = 158,
+  kDomainStateTopics = 159,
+  kDomainStateTopicsRealtime = 160,
 };
 
 /// A participant of the local (confined) profile in `domain`, named `name`.
