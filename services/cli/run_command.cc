@@ -42,6 +42,7 @@ struct RunArgs {
   int stale_timeout_ms = 0;
   int domain = 0;
   double timeout_s = 0.0;
+  double ready_timeout_s = 0.0;
   double grace_s = kDefaultGrace_s;
   CLI::Option* domain_opt = nullptr;
   CLI::Option* mode_opt = nullptr;
@@ -49,6 +50,7 @@ struct RunArgs {
   CLI::Option* time_scale_opt = nullptr;
   CLI::Option* stale_opt = nullptr;
   CLI::Option* timeout_opt = nullptr;
+  CLI::Option* ready_timeout_opt = nullptr;
 };
 
 int Fail(int status, const std::string& message) {
@@ -128,6 +130,14 @@ int RunRun(const RunArgs& a) {
   plan.time_scale = a.time_scale_opt->count() > 0 ? a.time_scale : scenario.run.time_scale;
   plan.stale_timeout_ms =
       a.stale_opt->count() > 0 ? a.stale_timeout_ms : scenario.run.stale_timeout_ms;
+  // Passed only when it differs from the coordinator's own 60 s (more than 40 processes).
+  const double ready_timeout_s =
+      a.ready_timeout_opt->count() > 0
+          ? a.ready_timeout_s
+          : launcher::DefaultReadyTimeoutSeconds(scenario.num_robots() + 2);
+  if (a.ready_timeout_opt->count() > 0 || ready_timeout_s > launcher::kCoordinatorReadyTimeout_s) {
+    plan.ready_timeout_s = ready_timeout_s;
+  }
 
   const double timeout_s =
       a.timeout_opt->count() > 0
@@ -187,6 +197,11 @@ std::function<int()> SetupRun(CLI::App& app) {
                                   "Wall-clock bound of the whole run in s, > 0; default from "
                                   "t_max, the step and the mode (docs/LAUNCHER.md)")
                        ->check(CLI::PositiveNumber);
+  a->ready_timeout_opt =
+      app.add_option("--ready-timeout", a->ready_timeout_s,
+                     "Seconds every process may take to be ready, > 0 (forwarded to the "
+                     "coordinator); default max(60, 1.5 per process) (docs/LAUNCHER.md)")
+          ->check(CLI::PositiveNumber);
   app.add_option("--grace", a->grace_s,
                  "Seconds the other processes get to end after the coordinator, and a process "
                  "between SIGTERM and SIGKILL, > 0 (default 5)")

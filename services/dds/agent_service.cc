@@ -523,9 +523,8 @@ int RunAgent(const AgentOptions& options) {
   auto participant = MakeParticipant(options.dds, dds::AgentParticipantName(options.robot_id));
   Inbox inbox;
   StatusWriter status(participant, dds::ProcessRole::kAgent, options.robot_id);
-  // Status: a lock-step agent follows the recorder's progress (RecorderWindow).
   ControlReaders control(participant, &inbox, /*scenario=*/true, /*control=*/true,
-                         /*status=*/true);
+                         /*status=*/false);
   status.Publish(msg::PROCESS_JOINED, "waiting for the scenario");
   Log("joined domain " + std::to_string(participant->domain_id()) + " (" +
       std::string(dds::ToString(participant->profile())) + " profile); waiting for the scenario");
@@ -551,6 +550,17 @@ int RunAgent(const AgentOptions& options) {
   }
   Log("scenario " + run->scenario.name + ", run " + std::to_string(run->run.run_id) + ": " +
       (robot < run->scenario.num_shadowees() ? "shadowee" : "shadower"));
+  // Process status: only a lock-step agent reads it, to follow the recorder's progress and
+  // notice its loss (RecorderWindow); a real-time agent has no use for it. Not reading it keeps
+  // the status topic from being all-to-all: with P processes it was P × P matched pairs, whose
+  // discovery and shared-memory segments every agent paid for (docs/PERFORMANCE.md, "Scale on
+  // one host"). Statuses are transient local, so the recorder's latest arrives here even if it
+  // was published before this reader existed.
+  std::optional<ControlReaders> status_reader;
+  if (run->run.mode == dds::RunMode::kLockstep) {
+    status_reader.emplace(participant, &inbox, /*scenario=*/false, /*control=*/false,
+                          /*status=*/true);
+  }
   Agent agent(participant, std::move(*run), robot, &status, &inbox);
   std::vector<InboxEvent> early;
   for (InboxEvent& e : pending) early.push_back(std::move(e));

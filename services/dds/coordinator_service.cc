@@ -242,7 +242,16 @@ class Coordinator {
         // The rows the recorder writes (RunObserver::rows): the run ends on a row, and DONE
         // carries its time, at which the recorder then writes its last row.
         while (auto row = observer_.rows()->Next()) {
-          if (!row->complete()) continue;  // a robot missing: nothing to judge
+          if (!row->complete()) {
+            // A robot missing (lost, starved): nothing to judge, but the run still ends at
+            // t_max (the row comes once the others are a wait past it, RowAligner).
+            if (row->t_s >= run_.scenario.integration.t_max_s) {
+              t = row->t_s;
+              end = true;
+              break;
+            }
+            continue;
+          }
           t = row->t_s;
           core::RobotPositions(run_.scenario, row->x, &z);
           if (observer_.EndsRun(monitor.Add(t, z, observer_.L().Value(z)), 0, t)) {

@@ -10,6 +10,7 @@
 #include "common/dds/identity.h"
 #include "common/io/figures.h"
 #include "common/io/run_directory.h"
+#include "common/io/samples_csv.h"
 #include "common/io/summary_json.h"
 #include "common/io/trace_csv.h"
 #include "services/dds/run_observer.h"
@@ -46,6 +47,8 @@ class Recorder {
         system_(observer_.L()),
         monitor_(observer_.L(), observer_.lockstep() ? kLockstepLTolerance : kRealtimeLTolerance),
         trace_(io::RunFile(options.out_dir, io::kTraceFileName), scenario_) {
+    // Real time: the raw record of every admitted sample beside the interpolated rows.
+    if (!observer_.lockstep()) samples_.emplace(io::RunFile(options.out_dir, io::kSamplesFileName));
     std::ofstream(io::RunFile(options.out_dir, io::kScenarioFileName))
         << core::ScenarioToYaml(scenario_);
     std::vector<int> all;
@@ -71,6 +74,11 @@ class Recorder {
           if (const auto sample = observer_.OnState(*a)) {
             last_sample_at = Clock::now();
             newest_t_ = std::max(newest_t_, sample->t_s);
+            if (samples_) {
+              samples_->Append({a->topic_robot_id, a->data.incarnation(), a->data.sequence_number(),
+                                sample->step, sample->t_s, sample->position, sample->velocity,
+                                sample->input, sample->r, sample->theta});
+            }
           }
         } else if (auto* lost = std::get_if<WriterLost>(&e)) {
           observer_.OnWriterLost(*lost);
@@ -135,6 +143,7 @@ class Recorder {
       }
     }
     trace_.Flush();
+    if (samples_) samples_->Flush();
     if (stop_reason_.empty()) stop_reason_ = StopRequested() ? "stopped by a signal" : "ended";
     WriteSummaryAndFigures();
     const bool success = monitor_.summary().converged && !stopped && !StopRequested();
@@ -143,7 +152,9 @@ class Recorder {
     if (!status_->WaitForAcknowledgments(std::chrono::seconds(2))) {
       Log("warning: the DONE status was not acknowledged within 2 s");
     }
-    Log("wrote " + std::to_string(trace_.rows_written()) + " rows; " + stop_reason_);
+    Log("wrote " + std::to_string(trace_.rows_written()) + " rows" +
+        (samples_ ? " and " + std::to_string(samples_->rows_written()) + " samples" : "") + "; " +
+        stop_reason_);
     return success ? 0 : 1;
   }
 
@@ -263,6 +274,7 @@ class Recorder {
   core::ClosedLoopSystem system_;
   core::RunMonitor monitor_;
   io::TraceCsvWriter trace_;
+  std::optional<io::SamplesCsvWriter> samples_;  // real time
   std::unique_ptr<StateReaders> readers_;
   double newest_t_ = 0.0;  // newest admitted sample time (real time)
   std::optional<double> last_row_t_;

@@ -91,16 +91,27 @@ std::vector<ChildSpec> BuildRunPlan(const RunPlanOptions& o,
     coordinator.insert(coordinator.end(),
                        {"--stale-timeout-ms", std::to_string(*o.stale_timeout_ms)});
   }
+  if (o.ready_timeout_s) {
+    coordinator.insert(coordinator.end(), {"--ready-timeout", FormatDouble(*o.ready_timeout_s)});
+  }
   plan.push_back(role(kCoordinatorName, coordinator));
   return plan;
 }
 
+double DefaultReadyTimeoutSeconds(int num_processes) {
+  return std::max(kCoordinatorReadyTimeout_s,
+                  kReadyPerProcess_s * static_cast<double>(num_processes));
+}
+
 double DefaultTimeoutSeconds(const std::string& mode, double t_max_s, double step_s,
                              double time_scale, int num_robots) {
-  if (mode == "realtime") return kSetupAllowance_s + 1.5 * t_max_s / time_scale;
+  // The processes: one agent per robot, the recorder, the coordinator.
+  const double setup =
+      kSetupAllowance_s + DefaultReadyTimeoutSeconds(num_robots + 2) - kCoordinatorReadyTimeout_s;
+  if (mode == "realtime") return setup + 1.5 * t_max_s / time_scale;
   const double steps = std::ceil(t_max_s / step_s);
   const double robots_factor = std::max(1.0, static_cast<double>(num_robots) / 4.0);
-  return kSetupAllowance_s + steps * 4.0 * kLockstepStage_s * robots_factor;
+  return setup + steps * 4.0 * kLockstepStage_s * robots_factor;
 }
 
 }  // namespace mocam::launcher

@@ -62,6 +62,8 @@ struct RunPlanOptions {
   std::optional<double> rate_hz;
   std::optional<double> time_scale;
   std::optional<int> stale_timeout_ms;
+  /// The coordinator's --ready-timeout, s; passed only when set (its own default is 60 s).
+  std::optional<double> ready_timeout_s;
 };
 
 /// The recorder, one agent per robot id (in the order given) and the coordinator, last:
@@ -77,9 +79,23 @@ inline constexpr double kSetupAllowance_s = 60.0;
 /// Lock-step: wall time allowed per RK4 stage exchange (4 per step) per 4 robots, s.
 inline constexpr double kLockstepStage_s = 0.002;
 
-/// The default --timeout, s: generous, a bound for a hung run, not an estimate.
-///   realtime: kSetupAllowance_s + 1.5 · t_max / time_scale
-///   lockstep: kSetupAllowance_s + (t_max / h) · 4 · kLockstepStage_s · max(1, N / 4)
+/// The coordinator's own ready timeout, s (services/dds/commands.cc).
+inline constexpr double kCoordinatorReadyTimeout_s = 60.0;
+/// Ready time allowed per process beyond kCoordinatorReadyTimeout_s, s.
+inline constexpr double kReadyPerProcess_s = 1.5;
+
+/// The default time every process of a run may take to be ready (the coordinator's
+/// --ready-timeout), s: max(60, 1.5 · processes). Discovery costs grow with the square of the
+/// processes on a host: on the 2-core project machine (shared with other jobs) 66 processes
+/// (64 robots) took 51–57 s to be ready, and within the coordinator's 60 s some runs never were
+/// (docs/PERFORMANCE.md, "Scale on one host"); up to 40 processes it stays 60 s.
+double DefaultReadyTimeoutSeconds(int num_processes);
+
+/// The default --timeout, s: generous, a bound for a hung run, not an estimate. With
+/// setup = kSetupAllowance_s + DefaultReadyTimeoutSeconds(N + 2) − 60 (kSetupAllowance_s up
+/// to 38 robots):
+///   realtime: setup + 1.5 · t_max / time_scale
+///   lockstep: setup + (t_max / h) · 4 · kLockstepStage_s · max(1, N / 4)
 double DefaultTimeoutSeconds(const std::string& mode, double t_max_s, double step_s,
                              double time_scale, int num_robots);
 

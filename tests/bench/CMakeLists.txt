@@ -16,3 +16,13 @@ if(TARGET mocam_services)
   target_compile_definitions(dds_bench PRIVATE MOCAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   set_target_properties(dds_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/bench)
 endif()
+
+# scale_bench: N robot processes of `mocam run --mode realtime` on one host: missed control
+# periods, CPU and memory per process, time to ready (driver: tests/bench/scale.sh). It creates
+# no DDS participant itself, but measures the DDS services, so it is built with them.
+if(TARGET mocam_services)
+  add_executable(scale_bench scale_bench.cc)
+  target_link_libraries(scale_bench PRIVATE mocam_core CLI11::CLI11 nlohmann_json::nlohmann_json
+                        mocam_warnings)
+  set_target_properties(scale_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/bench)
+endif()

@@ -80,6 +80,7 @@
 #include <thread>
 #include <vector>
 
+#include "tests/bench/spawn.h"
 #include "common/core/lyapunov.h"
 #include "common/core/scenario_loader.h"
 #include "common/core/state.h"
@@ -1064,24 +1065,9 @@ int RunThroughput(const ThroughputOptions& o) {
     args.push_back("--timeout");
     args.push_back(std::to_string(o.timeout_s));
   }
-  int fds[2];
-  if (pipe(fds) != 0) throw std::runtime_error("pipe failed");
+  int out_fd = -1;
   const auto run_start = Clock::now();
-  const pid_t pid = fork();
-  if (pid == 0) {
-    prctl(PR_SET_PDEATHSIG, SIGKILL);
-    dup2(fds[1], 1);
-    dup2(fds[1], 2);
-    close(fds[0]);
-    close(fds[1]);
-    std::vector<char*> argv;
-    for (const auto& x : args) argv.push_back(const_cast<char*>(x.c_str()));
-    argv.push_back(nullptr);
-    execv(argv[0], argv.data());
-    std::perror("execv");
-    _exit(127);
-  }
-  close(fds[1]);
+  const pid_t pid = mocam::bench::SpawnWithOutputPipe(args, &out_fd);
   std::optional<Clock::time_point> started, done;
   std::string done_line;
   int stalls = 0, lost = 0;
@@ -1092,7 +1078,7 @@ int RunThroughput(const ThroughputOptions& o) {
     char chunk[65536];
     auto next_sample = Clock::now();
     for (;;) {
-      pollfd pfd{fds[0], POLLIN, 0};
+      pollfd pfd{out_fd, POLLIN, 0};
       const int ready = poll(&pfd, 1, 200);
       if (Clock::now() >= next_sample) {
         SampleChildren(pid, &cpu_last);
@@ -1100,7 +1086,7 @@ int RunThroughput(const ThroughputOptions& o) {
       }
       if (ready < 0 && errno == EINTR) continue;
       if (ready == 0) continue;
-      const ssize_t n = read(fds[0], chunk, sizeof chunk);
+      const ssize_t n = read(out_fd, chunk, sizeof chunk);
       if (n < 0 && errno == EINTR) continue;
       if (n <= 0) break;
       const auto now = Clock::now();
@@ -1127,7 +1113,7 @@ int RunThroughput(const ThroughputOptions& o) {
       }
     }
   }
-  close(fds[0]);
+  close(out_fd);
   int st = 0;
   rusage tree{};
   wait4(pid, &st, 0, &tree);

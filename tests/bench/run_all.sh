@@ -12,7 +12,10 @@
 #      shared memory and UDP on loopback, lock-step and real-time state QoS;
 #   4. dds_bench throughput: `mocam run --mode lockstep` of paper scenario 1 (whole run) and of
 #      eight-robots-obstacles (t_max cut to MOCAM_BENCH_E8_TMAX scenario seconds), each between
-#      two bare round-trip measurements.
+#      two bare round-trip measurements;
+#   5. scale: tests/bench/scale.sh, N robot processes in real time (scale_bench; about 30 minutes
+#      with its defaults; its MOCAM_SCALE_* variables choose the grid, docs/PERFORMANCE.md
+#      "Scale on one host"). Its multicast and discovery-server rows need root.
 #
 # Every DDS participant is confined to this host (local profile: 127.0.0.1 + shared memory);
 # the script prints the packets eth0 sent while it ran, which must be 0 (other programs on the
@@ -21,7 +24,8 @@
 # Environment: MOCAM_BENCH_OUT (results, default BUILD/bench-results), MOCAM_BENCH_DOMAIN
 # (first of three DDS domains, default 211), MOCAM_BENCH_SAMPLES (latency samples per
 # configuration and path, default 20000), MOCAM_BENCH_ROUNDS (default 10),
-# MOCAM_BENCH_E8_TMAX (default 20), MOCAM_BENCH_SKIP (comma list of core,cpu,latency,throughput).
+# MOCAM_BENCH_E8_TMAX (default 20), MOCAM_BENCH_SKIP (comma list of
+# core,cpu,latency,throughput,scale).
 set -euo pipefail
 
 ROOT=$(cd "$(dirname "$0")/../.." && pwd)
@@ -35,14 +39,17 @@ SKIP=${MOCAM_BENCH_SKIP:-}
 
 CORE=$BUILD/tests/bench/core_bench
 DDS=$BUILD/tests/bench/dds_bench
+SCALE=$BUILD/tests/bench/scale_bench
 MOCAM=$BUILD/bin/mocam
-for f in "$CORE" "$DDS" "$MOCAM"; do
+skip() { [[ ",$SKIP," == *",$1,"* ]]; }
+needed=("$CORE" "$DDS" "$MOCAM")
+skip scale || needed+=("$SCALE")
+for f in "${needed[@]}"; do
   if [[ ! -x $f ]]; then
     echo "run_all.sh: $f is missing; build first: cmake --build $BUILD -j2" >&2
     exit 2
   fi
 done
-skip() { [[ ",$SKIP," == *",$1,"* ]]; }
 
 mkdir -p "$OUT"
 ETH0_BEFORE=$(cat /sys/class/net/eth0/statistics/tx_packets 2>/dev/null || echo 0)
@@ -79,6 +86,10 @@ if ! skip throughput; then
     --out "$OUT/run-eight-robots-obstacles" --domain $((DOMAIN + 1)) --ping-domain $((DOMAIN + 2)) \
     --t-max "$E8_TMAX" --json "$OUT/throughput-eight-robots-obstacles.json" \
     > "$OUT/throughput-eight-robots-obstacles.txt" || true
+fi
+if ! skip scale; then
+  echo "== scale: tests/bench/scale.sh (N robot processes in real time)" >&2
+  MOCAM_BENCH_OUT="$OUT" "$ROOT/tests/bench/scale.sh" "$BUILD" > "$OUT/scale.txt" 2>&1 || true
 fi
 ETH0_AFTER=$(cat /sys/class/net/eth0/statistics/tx_packets 2>/dev/null || echo 0)
 echo "load after: $(cut -d' ' -f1-3 /proc/loadavg)" >> "$OUT/machine.txt"
@@ -152,6 +163,19 @@ for name in ("paper-scenario-1", "eight-robots-obstacles"):
     row("lock-step (steps/s)", "  same vs min(that, CPU bound)", "%.0f" % th["steps_per_s"],
         "%.0f" % th["bound_steps_per_s"], "%.1f%%" % (100 * th["share_of_bound"]),
         ">= 70%%: %s" % ("met" if th["share_of_bound"] >= 0.7 else "NOT met"))
+import glob
+scale = [json.load(open(p)) for p in sorted(glob.glob(os.path.join(out, "scale", "*.json")))]
+for r in scale:
+    if r["robots"] != 100 or r["rate_hz"] != 20:
+        continue
+    ok = r["ready"] and 0 <= r["missed_share"] < 0.01
+    row("scale (100 robots, 20 Hz)", "%s, eta %g: missed periods" % (r["label"], r["eta"]),
+        ("%.2f%%" % (100 * r["missed_share"])) if r["ready"] else "not ready",
+        "", "", "< 1%%: %s" % ("met" if ok else "NOT met"))
+if scale:
+    peak = max((r["peak_rss_mb"]["agent"]["max"] for r in scale if r["ready"]), default=0.0)
+    row("scale", "largest agent peak RSS (MB), over %d runs" % len(scale), "%.1f" % peak, "", "",
+        "<= 40 MB: %s" % ("met" if 0 < peak <= 40 else "NOT met"))
 row("network rule", "eth0 tx packets while benchmarking", str(eth0), "", "", "0: " + ("met" if eth0 == 0 else "CHECK"))
 row("network rule", "port files of our domains left in /dev/shm", str(new_shm), "", "", "0: " + ("met" if new_shm == 0 else "CHECK"))
 

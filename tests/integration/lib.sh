@@ -132,7 +132,31 @@ finish_faulted_run() {
     grep -q '"L_monotone": true' "$WORK/run/summary.json" ||
       fail "L rose by more than the tolerance x max(1, L)"
     figure L_monotone yes
+    check_no_sample_lost "$WORK/run/samples.csv"
   fi
+}
+
+# check_no_sample_lost SAMPLES_CSV: real time, nothing lost. The recorder's samples.csv holds
+# every sample it admitted; within each source (robot, incarnation) the sequence numbers must be
+# consecutive (a writer numbers every sample it publishes), whatever the fault: a killed
+# process's successor is a new incarnation, and a lost message is repaired. Records the sources
+# and the samples.
+check_no_sample_lost() {
+  [[ -s $1 ]] || fail "the recorder wrote no $1"
+  local report
+  report=$(awk -F, 'NR > 1 {
+      key = $1 "/" $2
+      if (key in last && $3 != last[key] + 1) { holes[key] += $3 - last[key] - 1; bad = 1 }
+      if (!(key in last)) { sources++; first[key] = $3 }
+      last[key] = $3; n[key]++; total++ }
+    END {
+      printf "%d samples from %d sources;", total, sources
+      for (k in n) printf " %s: %d (seq %d..%d, missing %d)", k, n[k], first[k], last[k], holes[k] + 0
+      print ""; exit bad }' "$1") || fail "samples lost within a source: $report"
+  echo "samples.csv: $report"
+  figure samples_recorded "$(awk -F, 'NR > 1' "$1" | wc -l)"
+  figure samples_sources "$(awk -F, 'NR > 1 { print $1 "/" $2 }' "$1" | sort -u | wc -l)"
+  figure samples_missing_within_sources 0
 }
 
 cleanup() {

@@ -739,6 +739,31 @@ TEST(RunPlanTest, DefaultTimeoutIsGenerous) {
                    kSetupAllowance_s + 160.0);
   EXPECT_DOUBLE_EQ(DefaultTimeoutSeconds("lockstep", 200.0, 0.01, 1.0, 8),
                    kSetupAllowance_s + 320.0);
+  // 100 robots (102 processes): the setup grows with the ready timeout, 153 s instead of 60 s.
+  EXPECT_DOUBLE_EQ(DefaultTimeoutSeconds("realtime", 15.0, 0.01, 1.0, 100),
+                   kSetupAllowance_s + 93.0 + 22.5);
+}
+
+TEST(RunPlanTest, ReadyTimeoutGrowsPastFortyProcesses) {
+  EXPECT_DOUBLE_EQ(DefaultReadyTimeoutSeconds(4), 60.0);
+  EXPECT_DOUBLE_EQ(DefaultReadyTimeoutSeconds(40), 60.0);
+  EXPECT_DOUBLE_EQ(DefaultReadyTimeoutSeconds(66), 99.0);
+  EXPECT_DOUBLE_EQ(DefaultReadyTimeoutSeconds(102), 153.0);
+}
+
+TEST(RunPlanTest, ReadyTimeoutIsPassedToTheCoordinatorOnlyWhenSet) {
+  RunPlanOptions o;
+  o.executable = "/proc/self/exe";
+  o.scenario_file = "/s.yaml";
+  o.out_dir = "/o";
+  o.mode = "realtime";
+  EXPECT_EQ(BuildRunPlan(o, {}).back().argv,
+            (std::vector<std::string>{"mocam", "coordinator", "/s.yaml", "--mode", "realtime",
+                                      "--domain", "0"}));
+  o.ready_timeout_s = 153.0;
+  EXPECT_EQ(BuildRunPlan(o, {}).back().argv,
+            (std::vector<std::string>{"mocam", "coordinator", "/s.yaml", "--mode", "realtime",
+                                      "--ready-timeout", "153", "--domain", "0"}));
 }
 
 // ---------------------------------------------------------------------------------------------
