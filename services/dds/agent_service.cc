@@ -115,7 +115,6 @@ class Agent {
           // process died), whatever the order in which the history arrives.
           rejoining_ = rejoining_ || control->stamp_unix_ns() < process_start_unix_ns_;
           start_unix_ns_ = control->stamp_unix_ns();
-          start_received_ = Clock::now();
           return true;
         case msg::COMMAND_DONE:
           Log("run done: " + control->reason().to_string());
@@ -408,8 +407,12 @@ class Agent {
   /// arrived (no clock synchronisation between hosts assumed). Rejoining, when the coordinator
   /// issued START, by its stamp: the wall clocks of the coordinator's and this host must then
   /// agree (NTP), or the scenario time of this robot is offset by their difference.
+  /// Real time: t = 0 at START's stamp (the coordinator's wall clock when it issued START), for
+  /// every agent alike, not at this agent's receipt of it: under message loss START reached one
+  /// agent seconds after another, and their scenario clocks then disagreed by that much (seen
+  /// at 30 % loss: 2 s of wall time, 10 s of scenario time at time scale 5), so no instant had
+  /// both robots' states. Hosts need synchronised clocks (as for a rejoin).
   Clock::time_point RunStartOnSteadyClock() const {
-    if (!resume_) return start_received_;
     return Clock::now() - std::chrono::nanoseconds(NowUnixNs() - start_unix_ns_);
   }
 
@@ -505,8 +508,7 @@ class Agent {
   std::map<int, std::deque<ReceivedKey>> recent_keys_;
   bool started_ = false;
   bool rejoining_ = false;
-  std::int64_t start_unix_ns_ = 0;    // START's stamp (the coordinator's wall clock)
-  Clock::time_point start_received_;  // when START arrived here
+  std::int64_t start_unix_ns_ = 0;  // START's stamp (the coordinator's wall clock)
   int exit_status_ = 1;
   std::uint64_t failed_writes_ = 0;
 };

@@ -161,7 +161,11 @@ bool StateWriter::Publish(const runtime::RobotSample& sample, dds::Health health
   msg::RobotState message = dds::ToMessage(w);
   dds::Writer<msg::RobotState>& to = stage_writer_ && sample.stage != 0 ? *stage_writer_ : writer_;
   const auto code = to.get()->write(&message, eprosima::fastrtps::rtps::c_InstanceHandle_Unknown);
-  return code == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK;
+  const bool written = code == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK;
+  // A refused write published nothing: the next sample takes its number, so that consecutive
+  // sequence numbers keep meaning "nothing lost" to a reader (samples.csv, the fault tests).
+  if (!written) --sequence_;
+  return written;
 }
 
 StatusWriter::StatusWriter(std::shared_ptr<dds::Participant> participant, dds::ProcessRole role,
@@ -315,6 +319,17 @@ dds::TopicQos StateQosForRun(const dds::RunSettings& run, StateReaderUse use) {
   dds::StateQosOptions options;
   options.deadline = run.stale_timeout;
   dds::TopicQos qos = dds::RobotStateQos(options);
+  // Repair at once. Lock-step: every agent waits for each stage sample of its peers, so a lost
+  // one stalls the run until it is repaired (with 100 ms heartbeats, 10 % message loss made a
+  // lock-step run take 23 times as long, docs/RELIABILITY.md). Real time: a keep-last-32 writer
+  // drops a sample 32 periods (0.64 s at 50 Hz) after writing it, repaired or not, and at 30 %
+  // loss a few repairs took that long (the recorder then lacked 1–3 samples per run). The writer
+  // heartbeats every 10 ms while a sample is unacknowledged, and neither side delays its answer
+  // to a heartbeat or an acknack (Fast DDS: 5 ms each, to merge answers to many peers).
+  qos.writer.reliable_writer_qos().times.heartbeatPeriod =
+      dds::ToDuration(std::chrono::milliseconds(10));
+  qos.writer.reliable_writer_qos().times.nackResponseDelay = dds::ToDuration({});
+  qos.reader.reliable_reader_qos().times.heartbeatResponseDelay = dds::ToDuration({});
   if (run.mode == dds::RunMode::kRealtime && use == StateReaderUse::kControl) {
     // A reliable reader delivers in order: one lost sample holds back every newer one until
     // the writer's next heartbeat repairs it (100 ms), and the controller would act on a state
@@ -338,16 +353,8 @@ dds::TopicQos StateQosForRun(const dds::RunSettings& run, StateReaderUse use) {
     //  * The recorder reports its progress and agents stay within RecorderWindow of it, so no
     //    writer ever drops a sample the recorder has not received (before this, a loaded
     //    recorder lost samples for good: docs/DDS.md).
-    //  * Repair at once: every agent waits for each stage sample of its peers, so a lost one
-    //    stalls the run until it is repaired. The writer heartbeats every 10 ms while a sample
-    //    is unacknowledged (not 100 ms: under 10 % message loss a lock-step run took 23 times
-    //    as long as without, docs/RELIABILITY.md), and neither side delays its answer to a
-    //    heartbeat or an acknack (Fast DDS: 5 ms each, to merge answers to many peers).
+    //  * Repair at once (below, both modes).
     constexpr std::int32_t kDepth = 1024;
-    qos.writer.reliable_writer_qos().times.heartbeatPeriod =
-        dds::ToDuration(std::chrono::milliseconds(10));
-    qos.writer.reliable_writer_qos().times.nackResponseDelay = dds::ToDuration({});
-    qos.reader.reliable_reader_qos().times.heartbeatResponseDelay = dds::ToDuration({});
     qos.writer.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
     qos.writer.history().depth = kDepth;
     qos.reader.history().kind = fdds::KEEP_ALL_HISTORY_QOS;
