@@ -3,6 +3,7 @@
 #include <cmath>
 #include <deque>
 #include <map>
+#include <mutex>
 #include <sstream>
 
 #include "common/core/lyapunov.h"
@@ -46,8 +47,11 @@ class Agent {
     for (int i : L_.RequiredRobots(robot)) {
       if (i != robot) peers_.push_back(i);
     }
-    readers_ = std::make_unique<StateReaders>(participant, scenario_, peers_, qos_, inbox_,
-                                              /*stages=*/lockstep_);
+    // Samples are handled on the Fast DDS thread that received them (OnArrival): a lock-step
+    // agent computes and publishes its next stage there, without waking its own thread.
+    readers_ = std::make_unique<StateReaders>(
+        participant, scenario_, peers_, qos_, [this](InboxEvent e) { OnArrival(std::move(e)); },
+        [inbox](InboxEvent e) { inbox->Push(std::move(e)); }, /*stages=*/lockstep_);
     dds::Reader<msg::RobotState>::Callbacks resume;
     resume.on_sample = [inbox](const msg::RobotState& data, const dds::SampleMeta& meta) {
       inbox->Push(ResumeArrival{data, meta});
@@ -56,7 +60,60 @@ class Agent {
         participant, dds::RobotResumeTopic(id_), dds::ResumeQos().reader, std::move(resume));
   }
 
-  /// Handles one event; returns false once the run is over (DONE or STOP).
+  /// The readers go first: their callbacks use everything else. (Not under mutex_: ~Reader
+  /// waits for running callbacks, which may wait for mutex_.)
+  ~Agent() { readers_.reset(); }
+  Agent(const Agent&) = delete;
+  Agent& operator=(const Agent&) = delete;
+
+  /// Handles every event in `events`; false once the run is over.
+  bool HandleAll(std::vector<InboxEvent>* events) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return HandleAllLocked(events);
+  }
+
+  int Run() {
+    if (!WaitUntilStarted()) return StopRequested() ? 1 : exit_status_;
+    Log("started");
+    const int status = lockstep_ ? RunLockstep() : RunRealtime();
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      advancing_ = false;
+    }
+    // The recorder may still be a step behind: let it have our last samples before we leave.
+    if (!writer_.WaitForAcknowledgments(std::chrono::seconds(5))) {
+      Log("warning: not every reader acknowledged the last states within 5 s");
+    }
+    std::lock_guard<std::mutex> lock(mutex_);
+    status_->Publish(status == 0 ? msg::PROCESS_DONE : msg::PROCESS_FAILED,
+                     status == 0 ? "" : "run ended without success", 0, Rejected());
+    ReportRejections();
+    return status;
+  }
+
+ private:
+  /// A peer's sample or stage point, on the Fast DDS thread that received it. Once a lock-step
+  /// run is under way it also takes every step the sample completes and publishes it, so a
+  /// stage costs one hand-off between processes and none inside one (docs/PERFORMANCE.md).
+  void OnArrival(InboxEvent event) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    Handle(event);
+    if (advancing_) Advance();
+  }
+
+  /// Lock-step: takes every step that the samples received and the recorder's window allow,
+  /// and publishes each new sample. Under mutex_.
+  void Advance() {
+    while (window_.Allows(lockstep_agent_->step() + 1)) {
+      const auto next = lockstep_agent_->TryAdvance();
+      if (!next) break;
+      unsent_ = !PublishStep(*next) || unsent_;
+      ++samples_computed_;
+      progressed_ = Clock::now();
+    }
+  }
+
+  /// Handles one event; returns false once the run is over (DONE or STOP). Under mutex_.
   bool Handle(InboxEvent& event) {
     if (auto* a = std::get_if<StateArrival>(&event)) {
       const dds::RobotStateSample wire = dds::FromMessage(a->data);
@@ -131,8 +188,8 @@ class Agent {
     return true;
   }
 
-  /// Handles every event in `events`; false once the run is over.
-  bool HandleAll(std::vector<InboxEvent>* events) {
+  /// HandleAll, under mutex_.
+  bool HandleAllLocked(std::vector<InboxEvent>* events) {
     bool go_on = true;
     for (InboxEvent& e : *events) go_on = Handle(e) && go_on;
     events->clear();
@@ -150,7 +207,8 @@ class Agent {
     const Clock::time_point since = Clock::now();
     std::vector<InboxEvent> events;
     while (!StopRequested()) {
-      if (!HandleAll(&events)) return false;
+      std::unique_lock<std::mutex> lock(mutex_);
+      if (!HandleAllLocked(&events)) return false;
       if (started_ && (rejoining_ || !ready_sent)) {
         rejoining_ = true;
         if (!rejoin_logged) {
@@ -170,6 +228,7 @@ class Agent {
               " s");
           return false;
         }
+        lock.unlock();
         inbox_->WaitAndDrain(Clock::now() + milliseconds(50), &events);
         continue;
       }
@@ -180,39 +239,40 @@ class Agent {
         ready_sent = true;
       }
       if (ready_sent && started_) return true;
+      lock.unlock();
       inbox_->WaitAndDrain(Clock::now() + milliseconds(50), &events);
     }
     return false;
   }
 
   int RunLockstep() {
+    std::unique_lock<std::mutex> lock(mutex_);
     lockstep_agent_ = std::make_unique<runtime::LockstepAgent>(L_, robot_);
-    bool unsent =
-        !PublishStep(resume_ ? lockstep_agent_->Resume(*resume_) : lockstep_agent_->Start());
+    unsent_ = !PublishStep(resume_ ? lockstep_agent_->Resume(*resume_) : lockstep_agent_->Start());
     for (const runtime::RobotSample& s : early_) lockstep_agent_->Receive(s);
     early_.clear();
     status_->Publish(msg::PROCESS_RUNNING);
-    Clock::time_point progressed = Clock::now();
-    Clock::time_point republished = progressed;
+    progressed_ = Clock::now();
+    advancing_ = true;  // from now on arrivals advance the agent (OnArrival)
+    Clock::time_point republished = progressed_;
     std::uint64_t republications = 0;
+    std::uint64_t computed_before = samples_computed_;
     bool holding = false;
     std::vector<InboxEvent> events;
+    lock.unlock();
     while (!StopRequested()) {
-      if (!HandleAll(&events)) return exit_status_;
-      bool advanced = false;
-      // The recorder's window: no step beyond what it can still receive (RecorderWindow).
-      while (window_.Allows(lockstep_agent_->step() + 1)) {
-        const auto next = lockstep_agent_->TryAdvance();
-        if (!next) break;
-        unsent = !PublishStep(*next) || unsent;
-        advanced = true;
-      }
+      lock.lock();
+      if (!HandleAllLocked(&events)) return exit_status_;
+      // What the events handled here allow (the recorder's window moved, samples that came
+      // before the run); arrivals advance the agent on their own thread.
+      Advance();
+      const bool advanced = samples_computed_ != computed_before;
+      computed_before = samples_computed_;
       const bool at_window_edge =
           !lockstep_agent_->finished() && !window_.Allows(lockstep_agent_->step() + 1);
-      if (unsent) unsent = !RepublishRecent();
+      if (unsent_) unsent_ = !RepublishRecent();
       const Clock::time_point now = Clock::now();
       if (advanced) {
-        progressed = now;
         if (holding) {
           holding = false;
           Log("resumed at step " + std::to_string(lockstep_agent_->step()));
@@ -223,16 +283,16 @@ class Agent {
         Log("failed: state outside the domain D of L");
         return 1;
       } else if (!lockstep_agent_->finished() &&
-                 now - std::max(progressed, republished) > kRepublishAfter) {
+                 now - std::max(progressed_, republished) > kRepublishAfter) {
         // Stalled: a sample of ours may have been lost on the way to a peer that now waits for
         // it (seen under load on 2 cores; the stall would be permanent). Send the last step's
         // samples again; receivers store by (step, stage), so repeats are harmless.
-        unsent = !RepublishRecent();
+        unsent_ = !RepublishRecent();
         // Held back by the recorder's window: the recorder may lack a sample of ours that the
         // transport lost; send the first step it lacks again as well.
         if (at_window_edge) {
           for (const runtime::RobotSample& s : window_.FirstMissingStep()) {
-            unsent = !Publish(s) || unsent;
+            unsent_ = !Publish(s) || unsent_;
           }
         }
         republished = now;
@@ -244,7 +304,7 @@ class Agent {
         }
       }
       if (!advanced && !lockstep_agent_->finished() && !holding &&
-          now - progressed > run_.run.stale_timeout) {
+          now - progressed_ > run_.run.stale_timeout) {
         holding = true;
         std::ostringstream why;
         if (at_window_edge) {
@@ -269,6 +329,7 @@ class Agent {
         status_->Publish(msg::PROCESS_HOLDING, why.str(), lockstep_agent_->step(), Rejected());
       }
       writer_.AssertAlive();
+      lock.unlock();
       inbox_->WaitAndDrain(now + milliseconds(50), &events);
     }
     return 1;
@@ -283,6 +344,7 @@ class Agent {
     const auto period = std::chrono::duration_cast<Clock::duration>(
         std::chrono::duration<double>(1.0 / run_.run.control_rate_hz));
     const double dt_s = std::chrono::duration<double>(period).count() * run_.run.time_scale;
+    std::unique_lock<std::mutex> lock(mutex_);
     const Clock::time_point start = RunStartOnSteadyClock();
     Publish(agent.Current(std::chrono::duration<double>(Clock::now() - start).count() *
                           run_.run.time_scale));
@@ -295,8 +357,10 @@ class Agent {
     std::vector<InboxEvent> events;
     while (!StopRequested()) {
       writer_.AssertAlive();
+      lock.unlock();
       inbox_->WaitAndDrain(std::min(next, Clock::now() + milliseconds(100)), &events);
-      if (!HandleAll(&events)) break;
+      lock.lock();
+      if (!HandleAllLocked(&events)) break;
       const Clock::time_point now = Clock::now();
       if (now < next) continue;
       const double t_s = std::chrono::duration<double>(now - start).count() * run_.run.time_scale;
@@ -339,20 +403,6 @@ class Agent {
     }
     Log("control periods " + std::to_string(periods) + ", missed " + std::to_string(missed));
     return StopRequested() ? 1 : exit_status_;
-  }
-
-  int Run() {
-    if (!WaitUntilStarted()) return StopRequested() ? 1 : exit_status_;
-    Log("started");
-    const int status = lockstep_ ? RunLockstep() : RunRealtime();
-    // The recorder may still be a step behind: let it have our last samples before we leave.
-    if (!writer_.WaitForAcknowledgments(std::chrono::seconds(5))) {
-      Log("warning: not every reader acknowledged the last states within 5 s");
-    }
-    status_->Publish(status == 0 ? msg::PROCESS_DONE : msg::PROCESS_FAILED,
-                     status == 0 ? "" : "run ended without success", 0, Rejected());
-    ReportRejections();
-    return status;
   }
 
  private:
@@ -477,6 +527,7 @@ class Agent {
     Log(out.str());
   }
 
+  // Set in the constructor, then read-only:
   dds::ScenarioAndRun run_;
   const core::Scenario& scenario_;
   const int robot_;
@@ -486,6 +537,9 @@ class Agent {
   const dds::TopicQos qos_;
   StatusWriter* status_;
   Inbox* inbox_;
+  // Everything below is used by the service thread and the Fast DDS threads that deliver
+  // state samples (OnArrival): under mutex_ (but readers_ itself, see ~Agent).
+  std::mutex mutex_;
   StateWriter writer_;
   dds::StateFilter filter_;        // the peers' state topics
   dds::StateFilter stage_filter_;  // their stage topics (lock-step)
@@ -511,6 +565,11 @@ class Agent {
   std::int64_t start_unix_ns_ = 0;  // START's stamp (the coordinator's wall clock)
   int exit_status_ = 1;
   std::uint64_t failed_writes_ = 0;
+  // Lock-step run:
+  bool advancing_ = false;  // arrivals advance the agent (the run is under way)
+  bool unsent_ = false;     // a sample of the last step was refused: send it again
+  std::uint64_t samples_computed_ = 0;
+  Clock::time_point progressed_{};  // the last new sample
 };
 
 }  // namespace

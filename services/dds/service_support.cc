@@ -210,7 +210,16 @@ void Inbox::WaitAndDrain(std::chrono::steady_clock::time_point deadline,
 
 StateReaders::StateReaders(std::shared_ptr<dds::Participant> participant,
                            const core::Scenario& scenario, const std::vector<int>& robots,
-                           const dds::TopicQos& qos, Inbox* inbox, bool stages) {
+                           const dds::TopicQos& qos, Inbox* inbox, bool stages)
+    : StateReaders(
+          std::move(participant), scenario, robots, qos,
+          [inbox](InboxEvent event) { inbox->Push(std::move(event)); },
+          [inbox](InboxEvent event) { inbox->Push(std::move(event)); }, stages) {}
+
+StateReaders::StateReaders(std::shared_ptr<dds::Participant> participant,
+                           const core::Scenario& scenario, const std::vector<int>& robots,
+                           const dds::TopicQos& qos, StateSink arrivals, StateSink losses,
+                           bool stages) {
   const std::vector<std::string> all = RobotIds(scenario);
   for (int i : robots) {
     for (const bool stage_topic : {false, true}) {
@@ -219,18 +228,19 @@ StateReaders::StateReaders(std::shared_ptr<dds::Participant> participant,
       ids_.push_back(id);
       const std::string topic = stage_topic ? dds::RobotStageTopic(id) : dds::RobotStateTopic(id);
       readers_.push_back(std::make_unique<dds::Reader<msg::RobotState>>(
-          participant, topic, qos.reader, ReaderCallbacks(id, stage_topic, inbox)));
+          participant, topic, qos.reader, ReaderCallbacks(id, stage_topic, arrivals, losses)));
     }
   }
 }
 
 dds::Reader<msg::RobotState>::Callbacks StateReaders::ReaderCallbacks(const std::string& id,
                                                                       bool stage_topic,
-                                                                      Inbox* inbox) {
+                                                                      const StateSink& arrivals,
+                                                                      const StateSink& losses) {
   dds::Reader<msg::RobotState>::Callbacks callbacks;
-  callbacks.on_sample = [inbox, id, stage_topic](const msg::RobotState& data,
-                                                 const dds::SampleMeta& meta) {
-    inbox->Push(StateArrival{data, meta, id, stage_topic});
+  callbacks.on_sample = [arrivals, id, stage_topic](const msg::RobotState& data,
+                                                    const dds::SampleMeta& meta) {
+    arrivals(StateArrival{data, meta, id, stage_topic});
   };
   // Counted over every writer of the topic, bad ones included (a flood overruns its own
   // writer's history); logged at 1, 10, 100 and every 1000 so a flood cannot flood the log.
@@ -244,8 +254,8 @@ dds::Reader<msg::RobotState>::Callbacks StateReaders::ReaderCallbacks(const std:
       Log("DDS reports " + std::to_string(now) + " sample(s) lost in all on the " + what);
   };
   // A killed process shows as lost liveliness, a clean exit as unmatched: both lose the writer.
-  callbacks.on_writer_lost = [inbox, id, stage_topic](const dds::Guid& writer) {
-    inbox->Push(WriterLost{writer, id, stage_topic});
+  callbacks.on_writer_lost = [losses, id, stage_topic](const dds::Guid& writer) {
+    losses(WriterLost{writer, id, stage_topic});
   };
   return callbacks;
 }

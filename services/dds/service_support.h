@@ -11,6 +11,7 @@
 #include <chrono>
 #include <condition_variable>
 #include <deque>
+#include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -162,13 +163,24 @@ class Inbox {
   std::deque<InboxEvent> queue_;
 };
 
+/// Where the events of state readers go. Called on Fast DDS threads, possibly on several at
+/// once, with a StateArrival or a WriterLost; it must not destroy the readers.
+using StateSink = std::function<void(InboxEvent event)>;
+
 /// Readers of the state topics of `robots` and, with `stages` (a lock-step agent), of their
-/// stage topics (dds::RobotStageTopic), each feeding `inbox`.
+/// stage topics (dds::RobotStageTopic), each feeding `inbox`, or `arrivals` and `losses`.
 class StateReaders {
  public:
   StateReaders(std::shared_ptr<dds::Participant> participant, const core::Scenario& scenario,
                const std::vector<int>& robots, const dds::TopicQos& qos, Inbox* inbox,
                bool stages = false);
+  /// Samples (StateArrival) go to `arrivals` on the thread that received them: an agent handles
+  /// them there, without a hand-off to its own thread (docs/PERFORMANCE.md, latency). Lost
+  /// writers (WriterLost) go to `losses`: they are reported on Fast DDS's event thread, which
+  /// is not one to wait on a service's lock from.
+  StateReaders(std::shared_ptr<dds::Participant> participant, const core::Scenario& scenario,
+               const std::vector<int>& robots, const dds::TopicQos& qos, StateSink arrivals,
+               StateSink losses, bool stages = false);
   /// True once every reader is matched with at least one writer.
   bool AllMatched() const;
   /// Ids of the robots whose readers have no writer matched.
@@ -176,7 +188,9 @@ class StateReaders {
 
  private:
   static dds::Reader<msg::RobotState>::Callbacks ReaderCallbacks(const std::string& id,
-                                                                 bool stage_topic, Inbox* inbox);
+                                                                 bool stage_topic,
+                                                                 const StateSink& arrivals,
+                                                                 const StateSink& losses);
 
   std::vector<std::string> ids_;  // of each reader's robot
   std::vector<std::unique_ptr<dds::Reader<msg::RobotState>>> readers_;
