@@ -89,13 +89,15 @@ double LyapunovFunction::Accumulate(const TermSet& set, const std::vector<Vec2>&
   const std::size_t num_obstacles = scenario_.obstacles.size();
   double L = 0.0;
 
-  // Own terms of robot A: α_A G_A and Σ_l β_A G_A / W_Al.
+  // Own terms of robot A: α_A G_A and Σ_l β_A G_A / W_Al, the terms α_i V_i and
+  // Σ_l β_il V_il / W_il of (5) (V_il read as V_i, MATH.md A), one set per robot (MATH.md B).
   for (int A : set.own) {
     const RobotTerms& rt = robots_[U(A)];
     const Vec2& zA = z[U(A)];
     const Vec2 e = zA - (rt.owner >= 0 ? z[U(rt.owner)] : rt.target);  // z_A − t_A
     // (2a) V1 = ½|q − p|² for a shadower, (2b) V2 = ½|p − τ|² for a shadowee.
     const double G = 0.5 * e.squaredNorm();
+    // Attraction α_i V_i of (5): α1 V1 (shadower), α2 V2 (shadowee).
     L += rt.alpha * G;
     if (terms != nullptr) terms->attraction[U(A)] = rt.alpha * G;
     Vec2 dG = rt.alpha * e;  // ∂(α G)/∂z_A; the owner receives −dG
@@ -105,7 +107,8 @@ double LyapunovFunction::Accumulate(const TermSet& set, const std::vector<Vec2>&
       const double reach = o.radius + rt.safety_radius;
       // (4a) W1l = ½(|q − o_l|² − ro_l²), (4b) W2l = ½(|p − o_l|² − ro_l²), widened by d_A.
       const double W = 0.5 * (dz.squaredNorm() - reach * reach);
-      if (!(W > 0.0)) return kOutsideDomain;
+      if (!(W > 0.0)) return kOutsideDomain;  // outside the domain D of (5)
+      // Obstacle avoidance β_il V_i / W_il of (5).
       L += rt.beta * G / W;
       if (terms != nullptr) terms->obstacle[U(A) * num_obstacles + l] = rt.beta * G / W;
       if (grad != nullptr) {
@@ -136,7 +139,8 @@ double LyapunovFunction::Accumulate(const TermSet& set, const std::vector<Vec2>&
     if (grad != nullptr) (*grad)[U(k)] += (gamma / S) * (ev - (V / S) * es);
   }
 
-  // Inter-robot avoidance η (G_A + G_B) / D_AB (MATH.md B).
+  // Inter-robot avoidance η (G_A + G_B) / D_AB (MATH.md B; not in the paper's (5), which has one
+  // shadower and one shadowee).
   const double eta = scenario_.eta;
   for (int p : set.pairs) {
     const Pair& pair = pairs_[U(p)];

@@ -37,7 +37,6 @@ const Keys kObstacleKeys = {"id", "center", "radius"};
 const Keys kShadowerGainKeys = {"alpha", "beta", "gamma", "delta"};
 const Keys kShadoweeGainKeys = {"alpha", "beta", "delta"};
 
-constexpr std::size_t kMaxRenderedChars = 60;
 constexpr int kMaxRenderedDepth = 3;
 
 std::string Join(const Keys& keys) {
@@ -54,24 +53,29 @@ std::string Item(const std::string& path, std::size_t i) {
   return path + "[" + std::to_string(i) + "]";
 }
 
-/// The scalar text with control characters replaced, so that a message stays one line.
-std::string Printable(const std::string& text) {
-  std::string out = text;
-  for (char& c : out) {
-    const auto u = static_cast<unsigned char>(c);
-    if (u < 0x20 || u == 0x7f) c = '?';
+/// Text from the file as it may appear in a message: non-printable bytes and invalid UTF-8
+/// escaped as \xNN, cut after kMaxQuotedChars characters with "…" (PrintableText).
+std::string Printable(const std::string& text) { return PrintableText(text); }
+
+/// Whether `text` (valid UTF-8, as PrintableText makes it) is longer than a quoted value may be.
+bool TooLong(const std::string& text) {
+  std::size_t chars = 0;
+  for (const char c : text) {
+    if ((static_cast<unsigned char>(c) & 0xC0) != 0x80) ++chars;  // not a continuation byte
   }
-  return out;
+  return chars > kMaxQuotedChars;
 }
 
 void RenderInto(const YAML::Node& n, int depth, std::string* out) {
-  if (out->size() > kMaxRenderedChars) return;
+  if (TooLong(*out)) return;
   switch (n.Type()) {
     case YAML::NodeType::Null:
       *out += "null";
       return;
     case YAML::NodeType::Scalar:
-      *out += n.Tag() == "!" ? "\"" + Printable(n.Scalar()) + "\"" : Printable(n.Scalar());
+      // Cut at one character more than shown, so that Render still sees that it is too long.
+      *out += n.Tag() == "!" ? "\"" + PrintableText(n.Scalar(), kMaxQuotedChars + 1) + "\""
+                             : PrintableText(n.Scalar(), kMaxQuotedChars + 1);
       return;
     case YAML::NodeType::Sequence: {
       if (depth >= kMaxRenderedDepth) {
@@ -84,7 +88,7 @@ void RenderInto(const YAML::Node& n, int depth, std::string* out) {
         if (!first) *out += ", ";
         first = false;
         RenderInto(item, depth + 1, out);
-        if (out->size() > kMaxRenderedChars) return;
+        if (TooLong(*out)) return;
       }
       *out += "]";
       return;
@@ -102,7 +106,7 @@ void RenderInto(const YAML::Node& n, int depth, std::string* out) {
         RenderInto(kv.first, depth + 1, out);
         *out += ": ";
         RenderInto(kv.second, depth + 1, out);
-        if (out->size() > kMaxRenderedChars) return;
+        if (TooLong(*out)) return;
       }
       *out += "}";
       return;
@@ -113,13 +117,12 @@ void RenderInto(const YAML::Node& n, int depth, std::string* out) {
   }
 }
 
-/// A node as a short one-line text for messages: the scalar as written, lists and maps in flow
-/// style, cut after about 60 characters.
+/// A node as a short one-line text for messages: the scalar as written (escaped by
+/// PrintableText), lists and maps in flow style, cut after kMaxQuotedChars characters with "…".
 std::string Render(const YAML::Node& n) {
   std::string out;
   RenderInto(n, 0, &out);
-  if (out.size() > kMaxRenderedChars) out = out.substr(0, kMaxRenderedChars) + "...";
-  return out;
+  return PrintableText(out);
 }
 
 const char* KindOf(const YAML::Node& n) {

@@ -4,6 +4,8 @@
 #include <exception>
 #include <iostream>
 #include <map>
+#include <string>
+#include <vector>
 
 #include "common/core/scenario_error.h"
 #include "services/cli/command_registry.h"
@@ -15,6 +17,30 @@ std::vector<CommandSpec>& Commands() {
   return commands;
 }
 
+namespace {
+
+/// `mocam` parsed without a sub-command: CLI11 only says "A subcommand is required", even when
+/// the first argument was a misspelt one. Name what is wrong and list the sub-commands.
+int ReportNoSubcommand(const CLI::App& app, const std::vector<CommandSpec>& specs) {
+  const std::vector<std::string> left = app.remaining();
+  if (!left.empty()) {
+    const std::string& first = left.front();
+    const bool option = !first.empty() && first.front() == '-';
+    std::cerr << "mocam: error: unknown " << (option ? "option" : "sub-command") << " '" << first
+              << "' (run mocam --help)\n";
+    return kExitBadInput;
+  }
+  std::cerr << "mocam: error: a sub-command is required:";
+  const char* separator = " ";
+  for (const CommandSpec& spec : specs) {
+    std::cerr << separator << spec.name;
+    separator = ", ";
+  }
+  std::cerr << " (run mocam --help)\n";
+  return kExitBadInput;
+}
+
+}  // namespace
 }  // namespace mocam::cli
 
 int main(int argc, char** argv) {
@@ -40,6 +66,11 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
+  } catch (const CLI::RequiredError& e) {
+    // Raised for the missing sub-command before the unknown arguments are reported.
+    if (app.get_subcommands().empty()) return ReportNoSubcommand(app, specs);
+    app.exit(e);
+    return kExitBadInput;
   } catch (const CLI::ParseError& e) {
     app.exit(e);  // prints the message and the usage hint
     return kExitBadInput;

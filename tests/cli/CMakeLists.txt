@@ -2,6 +2,10 @@
 #   cli.validate.bad.<stem>   every tests/scenarios/bad/*.yaml: exit status 2, the expected
 #                             substring (its first line "# expect: ...") on stderr, no crash
 #   cli.validate.good.<stem>  every deploy/scenarios/*.yaml: exit status 0, "<name>: ...: valid"
+#   cli.help.<sub>            `mocam <sub> --help` for every sub-command: status 0, a usage line
+#   cli.help.listed           `mocam --help` lists exactly the sub-commands tested above
+#   cli.unknown_subcommand    `mocam bogus`: status 2, "unknown sub-command 'bogus'"
+#   cli.no_subcommand         `mocam`: status 2, "a sub-command is required: <list>"
 set(MOCAM_VALIDATE_CHECK ${CMAKE_CURRENT_SOURCE_DIR}/validate_check.cmake)
 
 file(GLOB MOCAM_BAD_SCENARIOS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/scenarios/bad/*.yaml)
@@ -40,6 +44,34 @@ add_test(NAME cli.validate.no_argument
           -P ${MOCAM_VALIDATE_CHECK})
 set_tests_properties(cli.validate.missing_file cli.validate.help cli.validate.no_argument
   PROPERTIES LABELS cli TIMEOUT 30)
+
+# Every sub-command, in `mocam --help` order (CommandSpec::order); the DDS services exist only
+# when their library is built (the same condition as in services/CMakeLists.txt). A new
+# sub-command belongs here too: cli.help.listed fails until it is.
+set(MOCAM_SUBCOMMANDS validate simulate plot run)
+if(TARGET mocam_dds)
+  list(APPEND MOCAM_SUBCOMMANDS coordinator agent recorder driver)
+endif()
+set(MOCAM_COMMAND_LINE_CHECK ${CMAKE_CURRENT_SOURCE_DIR}/command_line_check.cmake)
+string(JOIN "|" subcommands ${MOCAM_SUBCOMMANDS})
+foreach(sub ${MOCAM_SUBCOMMANDS})
+  add_test(NAME cli.help.${sub}
+    COMMAND ${CMAKE_COMMAND} -DMOCAM=$<TARGET_FILE:mocam> -DCASE=help -DSUB=${sub}
+            -P ${MOCAM_COMMAND_LINE_CHECK})
+  set_tests_properties(cli.help.${sub} PROPERTIES LABELS cli TIMEOUT 30)
+endforeach()
+foreach(case listed unknown none)
+  set(name cli.help.listed)
+  if(case STREQUAL "unknown")
+    set(name cli.unknown_subcommand)
+  elseif(case STREQUAL "none")
+    set(name cli.no_subcommand)
+  endif()
+  add_test(NAME ${name}
+    COMMAND ${CMAKE_COMMAND} -DMOCAM=$<TARGET_FILE:mocam> -DCASE=${case}
+            "-DSUBCOMMANDS=${subcommands}" -P ${MOCAM_COMMAND_LINE_CHECK})
+  set_tests_properties(${name} PROPERTIES LABELS cli TIMEOUT 30)
+endforeach()
 
 # simulate / plot command-line tests (trace, summary, figures, exit statuses).
 include(${CMAKE_CURRENT_SOURCE_DIR}/simulate.cmake)

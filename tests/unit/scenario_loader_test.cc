@@ -1,5 +1,6 @@
 // Tests of the strict scenario loader, the semantic validation and the scenario files.
-// Runs with the repository root as working directory (mocam_add_test).
+// Finds the files through MOCAM_SOURCE_DIR (the repository root, set by tests/unit/CMakeLists.txt),
+// so it runs from any working directory.
 
 #include "common/core/scenario_loader.h"
 
@@ -23,8 +24,13 @@ namespace fs = std::filesystem;
 
 constexpr double kPi = 3.14159265358979323846;
 
-const char* const kBadDir = "tests/scenarios/bad";
-const char* const kDeployDir = "deploy/scenarios";
+/// A path under the repository root, whatever the working directory.
+std::string SourcePath(const std::string& relative) {
+  return (fs::path(MOCAM_SOURCE_DIR) / relative).generic_string();
+}
+
+const std::string kBadDir = SourcePath("tests/scenarios/bad");
+const std::string kDeployDir = SourcePath("deploy/scenarios");
 
 std::vector<std::string> YamlFilesIn(const std::string& dir) {
   std::vector<std::string> files;
@@ -80,6 +86,33 @@ ScenarioError ValidateError(const Scenario& s) {
   return ScenarioError({}, "", "", "accepted");
 }
 
+/// Empty if `text` can be shown as is: valid UTF-8 without ASCII control characters; else what
+/// is wrong and where.
+std::string NotPrintable(const std::string& text) {
+  for (std::size_t i = 0; i < text.size();) {
+    const auto b = static_cast<unsigned char>(text[i]);
+    if (b < 0x20 || b == 0x7F) return "control byte at " + std::to_string(i);
+    std::size_t length = 1;
+    if (b >= 0xF0) {
+      length = 4;
+    } else if (b >= 0xE0) {
+      length = 3;
+    } else if (b >= 0xC2) {
+      length = 2;
+    } else if (b >= 0x80) {
+      return "invalid UTF-8 lead byte at " + std::to_string(i);
+    }
+    if (b > 0xF4 || i + length > text.size()) return "invalid UTF-8 at " + std::to_string(i);
+    for (std::size_t k = 1; k < length; ++k) {
+      if ((static_cast<unsigned char>(text[i + k]) & 0xC0) != 0x80) {
+        return "invalid UTF-8 continuation at " + std::to_string(i + k);
+      }
+    }
+    i += length;
+  }
+  return "";
+}
+
 // One shadowee and one shadower, the paper's scenario 1 without the optional keys.
 const char* const kMinimal = R"(version: 1
 name: minimal
@@ -131,7 +164,7 @@ INSTANTIATE_TEST_SUITE_P(Catalogue, BadScenarioFileTest, testing::ValuesIn(YamlF
                          TestNameOf);
 
 TEST(BadScenarioCatalogueTest, HasAtLeast35Files) {
-  EXPECT_GE(YamlFilesIn(kBadDir).size(), 35u) << "run from the repository root";
+  EXPECT_GE(YamlFilesIn(kBadDir).size(), 35u) << kBadDir;
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -139,7 +172,7 @@ TEST(BadScenarioCatalogueTest, HasAtLeast35Files) {
 
 TEST(DeployScenariosTest, EveryFileValidates) {
   const std::vector<std::string> files = YamlFilesIn(kDeployDir);
-  ASSERT_GE(files.size(), 4u) << "run from the repository root";
+  ASSERT_GE(files.size(), 4u) << kDeployDir;
   for (const std::string& path : files) {
     SCOPED_TRACE(path);
     Scenario s;
@@ -155,7 +188,7 @@ TEST(DeployScenariosTest, EveryFileValidates) {
 }
 
 TEST(DeployScenariosTest, MultiRobotFilesHaveTheRequiredSize) {
-  const Scenario two = LoadScenarioFile("deploy/scenarios/two-prey-three-hunters.yaml");
+  const Scenario two = LoadScenarioFile(SourcePath("deploy/scenarios/two-prey-three-hunters.yaml"));
   EXPECT_EQ(two.num_shadowees(), 2);
   EXPECT_EQ(two.num_shadowers(), 3);
   int chasing_first = 0;
@@ -163,13 +196,14 @@ TEST(DeployScenariosTest, MultiRobotFilesHaveTheRequiredSize) {
   EXPECT_EQ(chasing_first, 2);
   EXPECT_NE(two.shadowers[0].focal_point, two.shadowers[1].focal_point);
 
-  const Scenario eight = LoadScenarioFile("deploy/scenarios/eight-robots-obstacles.yaml");
+  const Scenario eight =
+      LoadScenarioFile(SourcePath("deploy/scenarios/eight-robots-obstacles.yaml"));
   EXPECT_GE(eight.num_robots(), 8);
   EXPECT_GE(eight.obstacles.size(), 3u);
 }
 
 TEST(DeployScenariosTest, PaperScenario1IsThePapers) {
-  const Scenario s = LoadScenarioFile("deploy/scenarios/paper-scenario-1.yaml");
+  const Scenario s = LoadScenarioFile(SourcePath("deploy/scenarios/paper-scenario-1.yaml"));
   ASSERT_EQ(s.num_shadowees(), 1);
   ASSERT_EQ(s.num_shadowers(), 1);
   EXPECT_TRUE(s.obstacles.empty());
@@ -200,7 +234,7 @@ TEST(DeployScenariosTest, PaperScenario1IsThePapers) {
 }
 
 TEST(DeployScenariosTest, PaperScenario2IsThePapers) {
-  const Scenario s = LoadScenarioFile("deploy/scenarios/paper-scenario-2.yaml");
+  const Scenario s = LoadScenarioFile(SourcePath("deploy/scenarios/paper-scenario-2.yaml"));
   ASSERT_EQ(s.num_shadowees(), 1);
   ASSERT_EQ(s.num_shadowers(), 1);
   ASSERT_EQ(s.obstacles.size(), 1u);
@@ -470,17 +504,16 @@ TEST(ScenarioLoaderTest, EmptySourceNameIsShownAsString) {
 }
 
 TEST(ScenarioLoaderTest, MissingFileAndDirectoryAreNamed) {
+  const std::string missing = SourcePath("tests/scenarios/no-such-file.yaml");
   try {
-    LoadScenarioFile("tests/scenarios/no-such-file.yaml");
+    LoadScenarioFile(missing);
     FAIL();
   } catch (const ScenarioError& e) {
-    EXPECT_NE(std::string(e.what()).find("tests/scenarios/no-such-file.yaml: cannot open"),
-              std::string::npos)
-        << e.what();
+    EXPECT_NE(std::string(e.what()).find(missing + ": cannot open"), std::string::npos) << e.what();
     EXPECT_EQ(e.where().line, 0);
   }
   try {
-    LoadScenarioFile("tests/scenarios");
+    LoadScenarioFile(SourcePath("tests/scenarios"));
     FAIL();
   } catch (const ScenarioError& e) {
     EXPECT_NE(std::string(e.what()).find("is a directory"), std::string::npos) << e.what();
@@ -612,15 +645,136 @@ TEST(ValidateScenarioTest, ReportsTheSourceFileWhenKnown) {
 }
 
 // ---------------------------------------------------------------------------------------------
+// Values quoted in messages are printable and short, whatever bytes the file holds.
+
+TEST(PrintableTextTest, KeepsPrintableAsciiAndUtf8) {
+  EXPECT_EQ(PrintableText("shadowers[0].gains = {alpha: 1}"), "shadowers[0].gains = {alpha: 1}");
+  EXPECT_EQ(PrintableText("θ é ≥ \xF0\x9F\x98\x80"), "θ é ≥ \xF0\x9F\x98\x80");  // 2, 3, 4 bytes
+  EXPECT_EQ(PrintableText(R"(C:\dir)"), R"(C:\dir)");  // a backslash is kept
+  EXPECT_EQ(PrintableText(""), "");
+}
+
+TEST(PrintableTextTest, EscapesControlCharactersAsHex) {
+  EXPECT_EQ(PrintableText(std::string("a\0b", 3)), R"(a\x00b)");
+  EXPECT_EQ(PrintableText("\x01\t\n\r\x1B\x7F"), R"(\x01\x09\x0a\x0d\x1b\x7f)");
+}
+
+TEST(PrintableTextTest, EscapesEveryByteOfInvalidUtf8) {
+  EXPECT_EQ(PrintableText("\xFF\xFE"), R"(\xff\xfe)");
+  EXPECT_EQ(PrintableText("\x80x"), R"(\x80x)");                        // stray continuation byte
+  EXPECT_EQ(PrintableText("ab\xC3"), R"(ab\xc3)");                      // cut sequence at the end
+  EXPECT_EQ(PrintableText("\xC3("), R"(\xc3()");                        // bad continuation
+  EXPECT_EQ(PrintableText("\xC0\xAF"), R"(\xc0\xaf)");                  // overlong '/'
+  EXPECT_EQ(PrintableText("\xE0\x80\xAF"), R"(\xe0\x80\xaf)");          // overlong, 3 bytes
+  EXPECT_EQ(PrintableText("\xED\xA0\x80"), R"(\xed\xa0\x80)");          // surrogate U+D800
+  EXPECT_EQ(PrintableText("\xF4\x90\x80\x80"), R"(\xf4\x90\x80\x80)");  // above U+10FFFF
+  EXPECT_EQ(PrintableText("\xF8\x88\x80\x80\x80"), R"(\xf8\x88\x80\x80\x80)");
+}
+
+TEST(PrintableTextTest, EscapesInvisibleUnicodeAsCodePoints) {
+  EXPECT_EQ(PrintableText("\xC2\x85"), R"(\u0085)");  // NEL, a C1 control
+  EXPECT_EQ(PrintableText("a\xE2\x80\xAE"
+                          "b"),
+            R"(a\u202eb)");  // right-to-left override
+  EXPECT_EQ(PrintableText("\xE2\x80\x8B\xE2\x80\xA8"), R"(\u200b\u2028)");
+  EXPECT_EQ(PrintableText("\xEF\xBB\xBF"
+                          "id"),
+            R"(\ufeffid)");                                       // byte-order mark
+  EXPECT_EQ(PrintableText("\xF3\xA0\x81\x81"), R"(\U000e0041)");  // tag letter A
+}
+
+TEST(PrintableTextTest, CutsLongTextAfter60CharactersWithAnEllipsis) {
+  EXPECT_EQ(kMaxQuotedChars, 60u);
+  EXPECT_EQ(PrintableText(std::string(60, 'a')), std::string(60, 'a'));
+  EXPECT_EQ(PrintableText(std::string(61, 'a')), std::string(60, 'a') + "…");
+  EXPECT_EQ(PrintableText(std::string(100000, 'a')), std::string(60, 'a') + "…");
+  // Characters, not bytes: 70 θ (140 bytes) keep 60 of them.
+  std::string thetas;
+  for (int i = 0; i < 70; ++i) thetas += "θ";
+  EXPECT_EQ(PrintableText(thetas), thetas.substr(0, 120) + "…");
+  // An escape counts as the characters it is written with and is never cut.
+  EXPECT_EQ(PrintableText(std::string(58, 'a') + "\x01"), std::string(58, 'a') + "…");
+  EXPECT_EQ(PrintableText(std::string(56, 'a') + "\x01"), std::string(56, 'a') + R"(\x01)");
+  EXPECT_EQ(PrintableText("\x01\x02", 5), R"(\x01…)");
+  EXPECT_EQ(PrintableText(std::string(1000, 'a'), kNoCharLimit), std::string(1000, 'a'));
+}
+
+TEST(PrintableTextTest, IsIdempotent) {
+  std::mt19937 rng(7);  // fixed seed: deterministic
+  std::uniform_int_distribution<int> byte(0, 255);
+  for (int trial = 0; trial < 200; ++trial) {
+    std::string text(static_cast<std::size_t>(trial), '\0');
+    for (char& c : text) c = static_cast<char>(byte(rng));
+    const std::string once = PrintableText(text);
+    EXPECT_EQ(NotPrintable(once), "") << once;
+    EXPECT_EQ(PrintableText(once), once);
+    const std::string whole = PrintableText(text, kNoCharLimit);
+    EXPECT_EQ(NotPrintable(whole), "") << whole;
+    EXPECT_EQ(PrintableText(whole, kNoCharLimit), whole);
+  }
+}
+
+TEST(ScenarioErrorTest, QuotesThePrintableValue) {
+  const ScenarioError e({"f.yaml", 2, 7}, "name", "bad\x01\xFF" + std::string(100, 'x'),
+                        "must match [A-Za-z0-9_.-]+");
+  const std::string value = R"(bad\x01\xff)" + std::string(49, 'x') + "…";
+  EXPECT_EQ(e.value(), value);
+  EXPECT_EQ(std::string(e.what()), "f.yaml:2:7: name = " + value + ": must match [A-Za-z0-9_.-]+");
+  // Key path, rule and file name are escaped but not cut.
+  const ScenarioError f({"dir\x1B/f.yaml", 0, 0}, "a\x7F", "", std::string(80, 'r') + "\xFE");
+  EXPECT_EQ(f.key_path(), R"(a\x7f)");
+  EXPECT_EQ(f.rule(), std::string(80, 'r') + R"(\xfe)");
+  EXPECT_EQ(f.where().file, "dir\x1B/f.yaml");  // as given
+  EXPECT_EQ(std::string(f.what()), R"(dir\x1b/f.yaml: a\x7f: )" + std::string(80, 'r') + R"(\xfe)");
+}
+
+TEST(ScenarioLoaderTest, BinaryContentIsQuotedEscapedAndCut) {
+  // A binary blob that yaml-cpp reads as one plain scalar (the top level is not a map).
+  const std::string png =
+      "\x89PNG\x1A\x01\x7F\xFF\xFE"
+      "\xC3\xA9\xC3(" +
+      std::string(40, 'A');
+  const ScenarioError e = LoadError(png + "\n", "blob.yaml");
+  const std::string what = e.what();
+  EXPECT_EQ(NotPrintable(what), "") << what;
+  EXPECT_NE(what.find(R"(found a scalar (\x89PNG\x1a\x01\x7f\xff\xfeé\xc3()" +
+                      std::string(27, 'A') + "…)"),
+            std::string::npos)
+      << what;
+  // yaml-cpp puts the offending character of an escape into its own message: escaped too.
+  const ScenarioError escape = LoadError("name: \"a\\\x01\"\n");
+  EXPECT_NE(std::string(escape.what()).find(R"(unknown escape character: \x01)"), std::string::npos)
+      << escape.what();
+  // A key made of binary bytes, in the key path.
+  const ScenarioError key = LoadError("version: 1\n\"\\xFF\x7F\": 1\n");
+  EXPECT_EQ(NotPrintable(key.what()), "") << key.what();
+}
+
+TEST(ScenarioLoaderTest, LongRenderedValuesEndInAnEllipsis) {
+  // Many short multi-byte items: cut by characters, not bytes, and marked as cut.
+  std::string list = "[";
+  for (int i = 0; i < 40; ++i) list += std::string(i == 0 ? "" : ", ") + "θθ";
+  list += "]";
+  const ScenarioError e = LoadError("version: 1\nname: " + list + "\n");
+  // 60 characters: "[", 14 items "θθ, " (4 characters each) and "θθ,"; then "…".
+  std::string shown = "[";
+  for (int i = 0; i < 14; ++i) shown += "θθ, ";
+  EXPECT_EQ(e.value(), shown + "θθ,…");
+  EXPECT_EQ(NotPrintable(e.what()), "") << e.what();
+}
+
+// ---------------------------------------------------------------------------------------------
 // Robustness: nothing the file holds may crash the loader or escape as another exception.
 
 TEST(ScenarioLoaderRobustnessTest, EveryTruncationAndSeededMutationIsAScenarioErrorOrValid) {
-  const std::string original = ReadAll("deploy/scenarios/paper-scenario-2.yaml");
+  const std::string original = ReadAll(SourcePath("deploy/scenarios/paper-scenario-2.yaml"));
   ASSERT_FALSE(original.empty());
   auto load = [](const std::string& text) {
     try {
       LoadScenarioString(text, "fuzz.yaml");
-    } catch (const ScenarioError&) {
+    } catch (const ScenarioError& e) {
+      // The alphabet holds \x01 and \xff: no raw byte of the file may reach the message.
+      EXPECT_EQ(NotPrintable(e.what()), "") << e.what() << "\n" << text;
     } catch (const std::exception& e) {
       ADD_FAILURE() << "not a ScenarioError: " << e.what() << "\n" << text;
     }

@@ -1,5 +1,6 @@
 // ScenarioToYaml writes every value explicitly: loading what it writes gives the scenario back
-// exactly (bit for bit), for every scenario shipped in deploy/scenarios.
+// exactly (bit for bit), for every scenario shipped in deploy/scenarios (found through
+// MOCAM_SOURCE_DIR, the repository root, so that it runs from any working directory).
 
 #include "common/core/scenario_writer.h"
 
@@ -23,7 +24,8 @@ void ExpectSameGains(const Gains& a, const Gains& b, bool gamma) {
 
 TEST(ScenarioWriterTest, RoundTripsEveryDeployScenario) {
   int files = 0;
-  for (const auto& entry : std::filesystem::directory_iterator("deploy/scenarios")) {
+  const std::filesystem::path dir = std::filesystem::path(MOCAM_SOURCE_DIR) / "deploy/scenarios";
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
     if (entry.path().extension() != ".yaml") continue;
     ++files;
     SCOPED_TRACE(entry.path().string());
