@@ -21,7 +21,9 @@ foreach(idl ${MOCAM_IDL_FILES})
   add_custom_command(
     OUTPUT ${outputs}
     # -typeros2: ROS 2 type names (mocam::msg::dds_::RobotState_). -t: keep temporaries here.
-    COMMAND ${MOCAM_FASTDDSGEN} -typeros2 -replace -d ${MOCAM_IDL_OUT} -t ${MOCAM_IDL_OUT} ${idl}
+    # -cs: case-sensitive IDL, for ROS 2's geometry_msgs/PoseStamped (member `pose` of type
+    # `Pose`, which case-insensitive IDL rejects; idl/mocam.idl).
+    COMMAND ${MOCAM_FASTDDSGEN} -typeros2 -cs -replace -d ${MOCAM_IDL_OUT} -t ${MOCAM_IDL_OUT} ${idl}
     DEPENDS ${idl}
     WORKING_DIRECTORY ${MOCAM_IDL_OUT}
     COMMENT "fastddsgen ${stem}.idl"

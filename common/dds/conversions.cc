@@ -12,10 +12,6 @@ static_assert(static_cast<std::uint8_t>(RobotRole::kShadower) == msg::ROLE_SHADO
 static_assert(kStageCommitted == msg::STAGE_COMMITTED);
 static_assert(static_cast<std::uint8_t>(Health::kOk) == msg::HEALTH_OK);
 static_assert(static_cast<std::uint8_t>(Health::kHoldingStale) == msg::HEALTH_HOLDING_STALE);
-static_assert(static_cast<std::uint8_t>(Health::kHoldingInvalid) == msg::HEALTH_HOLDING_INVALID);
-static_assert(static_cast<std::uint8_t>(Health::kHoldingCommand) == msg::HEALTH_HOLDING_COMMAND);
-static_assert(static_cast<std::uint8_t>(Health::kDone) == msg::HEALTH_DONE);
-static_assert(static_cast<std::uint8_t>(Health::kFailed) == msg::HEALTH_FAILED);
 static_assert(static_cast<std::uint8_t>(RunMode::kLockstep) == msg::MODE_LOCKSTEP);
 static_assert(static_cast<std::uint8_t>(RunMode::kRealtime) == msg::MODE_REALTIME);
 static_assert(kNumRejectCauses == 9, "update RejectCounters in idl/mocam.idl and below");

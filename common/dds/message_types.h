@@ -26,5 +26,14 @@ template <>
 struct MessageTraits<msg::ProcessStatus> {
   using PubSubType = msg::ProcessStatusPubSubType;
 };
+// The robot driver seam: ROS 2's own messages (idl/mocam.idl).
+template <>
+struct MessageTraits<geometry_msgs::msg::Twist> {
+  using PubSubType = geometry_msgs::msg::TwistPubSubType;
+};
+template <>
+struct MessageTraits<geometry_msgs::msg::PoseStamped> {
+  using PubSubType = geometry_msgs::msg::PoseStampedPubSubType;
+};
 
 }  // namespace mocam::dds

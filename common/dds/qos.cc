@@ -113,4 +113,21 @@ TopicQos ProcessStatusQos() {
   return q;
 }
 
+TopicQos CmdVelQos() {
+  TopicQos q = ReliableTransientLocal(1);
+  q.writer.durability().kind = fdds::VOLATILE_DURABILITY_QOS;
+  q.reader.durability().kind = fdds::VOLATILE_DURABILITY_QOS;
+  return q;
+}
+
+TopicQos MeasuredPoseQos(std::chrono::milliseconds writer_deadline) {
+  TopicQos q = ReliableTransientLocal(5);
+  q.writer.reliability().kind = fdds::BEST_EFFORT_RELIABILITY_QOS;
+  q.reader.reliability().kind = fdds::BEST_EFFORT_RELIABILITY_QOS;
+  q.writer.durability().kind = fdds::VOLATILE_DURABILITY_QOS;
+  q.reader.durability().kind = fdds::VOLATILE_DURABILITY_QOS;
+  if (writer_deadline.count() > 0) q.writer.deadline().period = ToDuration(writer_deadline);
+  return q;
+}
+
 }  // namespace mocam::dds

@@ -8,6 +8,8 @@
 /// | rt/mocam/scenario          | reliable    | transient local | keep last 1  | default         |
 /// | rt/mocam/robot/<id>/state  | reliable    | transient local | keep last 32 | automatic 500 ms|
 /// |                            | deadline = RunSettings::stale_timeout (both sides)            |
+/// | rt/mocam/robot/<id>/cmd_vel| reliable    | volatile        | keep last 1  | default         |
+/// | rt/mocam/robot/<id>/pose   | best effort | volatile        | keep last 5  | default         |
 /// | rt/mocam/run_control       | reliable    | transient local | keep last 8  | default         |
 /// | rt/mocam/process_status    | reliable    | transient local | keep last 1 per process,
 /// automatic 500 ms |
@@ -55,6 +57,23 @@ TopicQos RunControlQos();
 TopicQos ResumeQos();
 /// rt/mocam/process_status: the latest status of every process (keyed by name).
 TopicQos ProcessStatusQos();
+
+/// rt/mocam/robot/<id>/cmd_vel (agent → robot driver): reliable, volatile, keep last 1. Only the
+/// newest command matters (a superseded one is never repaired); volatile, so that a driver that
+/// starts or restarts is never handed an old command; reliable on the writer so that it matches
+/// ROS 2 subscribers of either reliability (ROS 2 default QoS is reliable, volatile). No
+/// deadline or liveliness: a ROS 2 subscription requests none, and a driver must stop on its own
+/// when commands stop (`mocam driver --cmd-timeout-ms`).
+TopicQos CmdVelQos();
+
+/// rt/mocam/robot/<id>/pose (robot driver → agent): ROS 2 sensor-data QoS, best effort, volatile,
+/// keep last 5: the newest pose, never one held back behind a lost one. The reader requests no
+/// deadline: a ROS 2 publisher offers none by default, and a requested deadline would not match
+/// it (DEADLINE is request-offered: offered ≤ requested). The writer (`mocam driver`) offers
+/// `writer_deadline` (zero: none), so that a driver that falls behind its rate reports it.
+/// A silent driver is noticed by the agent from the age of the last pose it received
+/// (services::DriverPlant::Fresh), which works with any publisher.
+TopicQos MeasuredPoseQos(std::chrono::milliseconds writer_deadline = std::chrono::milliseconds(0));
 
 /// Name of a QoS policy id (IncompatibleQosStatus::last_policy_id), e.g. "DEADLINE".
 const char* QosPolicyName(std::uint32_t policy_id);

@@ -20,12 +20,8 @@ enum class RobotRole : std::uint8_t {
 
 /// RobotState.health (IDL HEALTH_*).
 enum class Health : std::uint8_t {
-  kOk = 0,              ///< controller ran on admitted, fresh inputs
-  kHoldingStale = 1,    ///< holding still: an input is older than the stale timeout
-  kHoldingInvalid = 2,  ///< holding still: an input was rejected or non-finite
-  kHoldingCommand = 3,  ///< holding still on the coordinator's HOLD
-  kDone = 4,            ///< arrived (shadowee) or captured (shadower)
-  kFailed = 5,          ///< internal error; reason says which
+  kOk = 0,            ///< controller ran on admitted, fresh inputs
+  kHoldingStale = 1,  ///< holding still: a needed input is missing or older than the stale timeout
 };
 
 /// RobotState.stage value of a committed step x(t_n); 0..3 are the RK4 stages of step n.

@@ -30,7 +30,9 @@ struct RunSettings {
   double time_scale = 1.0;        ///< scenario seconds per wall-clock second, > 0
   /// A peer state older than this (wall clock) is absent input; also the state topic deadline.
   std::chrono::milliseconds stale_timeout{500};
-  std::int64_t start_unix_ns = 0;  ///< wall clock of t = 0, ns since the Unix epoch
+  /// Wall clock when the coordinator published the scenario, ns since the Unix epoch;
+  /// informational, read by no process. Not t = 0, which is RunControl START's stamp_unix_ns.
+  std::int64_t start_unix_ns = 0;
   /// A recorder takes part in the run. Lock-step agents then compute no step more than
   /// kRecorderWindowSteps beyond the last step the recorder reports recorded, so that no
   /// state sample leaves a writer's history before the recorder has it (docs/DDS.md).

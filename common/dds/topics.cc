@@ -44,6 +44,18 @@ std::string RobotResumeTopic(std::string_view robot_id) {
   return topic;
 }
 
+std::string RobotCmdVelTopic(std::string_view robot_id) {
+  std::string topic = RobotStateTopic(robot_id);
+  topic.replace(topic.size() - kStateSuffix.size(), kStateSuffix.size(), "/cmd_vel");
+  return topic;
+}
+
+std::string RobotPoseTopic(std::string_view robot_id) {
+  std::string topic = RobotStateTopic(robot_id);
+  topic.replace(topic.size() - kStateSuffix.size(), kStateSuffix.size(), "/pose");
+  return topic;
+}
+
 std::optional<std::string> RobotIdOfStateTopic(std::string_view topic) {
   if (topic.size() <= kStatePrefix.size() + kStateSuffix.size() ||
       topic.substr(0, kStatePrefix.size()) != kStatePrefix ||

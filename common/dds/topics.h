@@ -42,6 +42,17 @@ std::string RobotStageTopic(std::string_view robot_id);
 /// Throws std::invalid_argument unless IsValidRobotId.
 std::string RobotResumeTopic(std::string_view robot_id);
 
+/// `rt/mocam/robot/<robot_id>/cmd_vel` (ROS 2 `/mocam/robot/<robot_id>/cmd_vel`): the agent of
+/// a robot run with `--plant driver` → that robot's driver, geometry_msgs/Twist, the commanded
+/// world-frame velocity (docs/DDS.md, "Robot drivers"). Throws std::invalid_argument unless
+/// IsValidRobotId.
+std::string RobotCmdVelTopic(std::string_view robot_id);
+
+/// `rt/mocam/robot/<robot_id>/pose` (ROS 2 `/mocam/robot/<robot_id>/pose`): the robot's driver →
+/// its agent, geometry_msgs/PoseStamped, the measured pose in the world frame. Throws
+/// std::invalid_argument unless IsValidRobotId.
+std::string RobotPoseTopic(std::string_view robot_id);
+
 /// The robot id of a state topic name, or nullopt if `topic` is not one.
 std::optional<std::string> RobotIdOfStateTopic(std::string_view topic);
 

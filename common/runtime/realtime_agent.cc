@@ -46,7 +46,14 @@ RealtimeAgent::Tick RealtimeAgent::Step(
   Tick tick;
   const core::Scenario& scenario = L_.scenario();
   std::optional<PeerState> chased;
+  // The robot's own measured position first: without it no input can be computed.
+  std::string plant_why;
+  if (!plant_->Fresh(&plant_why)) {
+    tick.holding = true;
+    tick.reason = plant_why.empty() ? "the plant's position is not fresh" : plant_why;
+  }
   for (int peer : peers_) {
+    if (tick.holding) break;
     const std::optional<PeerState> state = latest(peer);
     const std::string& id = peer < layout_.num_shadowees()
                                 ? scenario.shadowees[U(peer)].id

@@ -3,7 +3,8 @@
 /// @file
 /// One robot's control period in a real-time run: each agent runs at its own rate on the
 /// freshest admitted states of the robots it needs (MATH.md C), commands its Plant, and holds
-/// still (zero velocity) while a needed state is missing or stale.
+/// still (zero velocity) while a needed state is missing or stale, or while its Plant's own
+/// measured position is not Fresh (a robot driver whose pose is missing or stale).
 ///
 /// A shadower keeps to its camouflage constraint line in the bearing form of MATH.md C: its new
 /// angle is the bearing from f_j of its shadowee's latest position, extrapolated with the

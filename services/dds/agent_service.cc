@@ -13,6 +13,7 @@
 #include "common/runtime/lockstep_agent.h"
 #include "common/runtime/realtime_agent.h"
 #include "common/runtime/recorder_window.h"
+#include "services/dds/driver_plant.h"
 
 namespace mocam::services {
 namespace {
@@ -29,7 +30,7 @@ std::size_t U(int i) { return static_cast<std::size_t>(i); }
 class Agent {
  public:
   Agent(std::shared_ptr<dds::Participant> participant, dds::ScenarioAndRun run, int robot,
-        StatusWriter* status, Inbox* inbox)
+        StatusWriter* status, Inbox* inbox, PlantKind plant)
       : run_(std::move(run)),
         scenario_(run_.scenario),
         robot_(robot),
@@ -58,6 +59,12 @@ class Agent {
     };
     resume_reader_ = std::make_unique<dds::Reader<msg::RobotState>>(
         participant, dds::RobotResumeTopic(id_), dds::ResumeQos().reader, std::move(resume));
+    if (plant == PlantKind::kDriver) {  // before READY, so the driver's pose is there at START
+      std::vector<core::Vec2> z;
+      core::RobotPositions(scenario_, core::InitialState(scenario_), &z);
+      driver_plant_ = std::make_unique<DriverPlant>(participant, id_, z[U(robot)],
+                                                    run_.run.time_scale, run_.run.stale_timeout);
+    }
   }
 
   /// The readers go first: their callbacks use everything else. (Not under mutex_: ~Reader
@@ -70,6 +77,12 @@ class Agent {
   bool HandleAll(std::vector<InboxEvent>* events) {
     std::lock_guard<std::mutex> lock(mutex_);
     return HandleAllLocked(events);
+  }
+
+  /// The exit status of a run that is over: 0 after DONE, 1 after STOP.
+  int exit_status() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return exit_status_;
   }
 
   int Run() {
@@ -338,9 +351,16 @@ class Agent {
   int RunRealtime() {
     std::vector<core::Vec2> z;
     core::RobotPositions(scenario_, core::InitialState(scenario_), &z);
-    runtime::SimulatedPlant plant(resume_ ? resume_->position : z[U(robot_)]);
+    runtime::SimulatedPlant simulated(resume_ ? resume_->position : z[U(robot_)]);
+    // With a driver plant, a pose that is missing or stale makes the agent hold (Plant::Fresh).
+    runtime::Plant* plant =
+        driver_plant_ ? static_cast<runtime::Plant*>(driver_plant_.get()) : &simulated;
+    if (driver_plant_) {
+      Log("plant: the driver of " + id_ + " on " + dds::RobotCmdVelTopic(id_) + " and " +
+          dds::RobotPoseTopic(id_));
+    }
     const double stale_s = std::chrono::duration<double>(run_.run.stale_timeout).count();
-    runtime::RealtimeAgent agent(L_, robot_, &plant, stale_s, run_.run.time_scale);
+    runtime::RealtimeAgent agent(L_, robot_, plant, stale_s, run_.run.time_scale);
     const auto period = std::chrono::duration_cast<Clock::duration>(
         std::chrono::duration<double>(1.0 / run_.run.control_rate_hz));
     const double dt_s = std::chrono::duration<double>(period).count() * run_.run.time_scale;
@@ -515,16 +535,7 @@ class Agent {
   }
 
   void ReportRejections() const {
-    std::ostringstream out;
-    out << "admitted " << filter_.accepted() + stage_filter_.accepted() << " peer samples";
-    const dds::RejectCounts rejected = Rejected();
-    for (std::size_t c = 0; c < dds::kNumRejectCauses; ++c) {
-      if (rejected[c] > 0) {
-        out << ", rejected " << rejected[c] << " "
-            << dds::ToString(static_cast<dds::RejectCause>(c));
-      }
-    }
-    Log(out.str());
+    Log(AdmissionReport(filter_.accepted() + stage_filter_.accepted(), Rejected(), "peer"));
   }
 
   // Set in the constructor, then read-only:
@@ -550,6 +561,7 @@ class Agent {
   const std::string recorder_name_;
   std::unique_ptr<dds::Reader<msg::RobotState>> resume_reader_;
   std::optional<runtime::RobotSample> resume_;  // set when rejoining a run under way
+  std::unique_ptr<DriverPlant> driver_plant_;   // --plant driver (real time), else null
   const std::int64_t process_start_unix_ns_ = NowUnixNs();
   const std::chrono::seconds rejoin_timeout_{30};
   std::vector<runtime::RobotSample> early_;
@@ -611,6 +623,15 @@ int RunAgent(const AgentOptions& options) {
   }
   Log("scenario " + run->scenario.name + ", run " + std::to_string(run->run.run_id) + ": " +
       (robot < run->scenario.num_shadowees() ? "shadowee" : "shadower"));
+  if (options.plant == PlantKind::kDriver && run->run.mode == dds::RunMode::kLockstep) {
+    // A lock-step agent integrates its own state exactly, stage by stage; a robot moves on its
+    // own clock and cannot be stepped: a driver plant takes part in real-time runs only.
+    const std::string why = "--plant driver needs a real-time run; scenario " + run->scenario.name +
+                            " runs lock-step (coordinator --mode realtime)";
+    status.Publish(msg::PROCESS_FAILED, why);
+    Log("error: " + why);
+    return 2;
+  }
   // Process status: only a lock-step agent reads it, to follow the recorder's progress and
   // notice its loss (RecorderWindow); a real-time agent has no use for it. Not reading it keeps
   // the status topic from being all-to-all: with P processes it was P × P matched pairs, whose
@@ -622,10 +643,11 @@ int RunAgent(const AgentOptions& options) {
     status_reader.emplace(participant, &inbox, /*scenario=*/false, /*control=*/false,
                           /*status=*/true);
   }
-  Agent agent(participant, std::move(*run), robot, &status, &inbox);
+  Agent agent(participant, std::move(*run), robot, &status, &inbox, options.plant);
   std::vector<InboxEvent> early;
   for (InboxEvent& e : pending) early.push_back(std::move(e));
-  if (!agent.HandleAll(&early)) return 0;
+  // The run may have ended before this agent took part: DONE exits 0, STOP 1.
+  if (!agent.HandleAll(&early)) return agent.exit_status();
   return agent.Run();
 }
 

@@ -13,15 +13,23 @@
 
 namespace mocam::services {
 
+/// What the agent's velocity commands move (`--plant`).
+enum class PlantKind {
+  kSimulated,  ///< `sim`: runtime::SimulatedPlant, the command integrated exactly in-process
+  kDriver,     ///< `driver`: the robot's driver over DDS (DriverPlant; real time only)
+};
+
 struct AgentOptions {
   std::string robot_id;
   DdsCliOptions dds;
+  PlantKind plant = PlantKind::kSimulated;
   /// Give up when no valid scenario naming this robot arrives within this long.
   std::chrono::seconds scenario_timeout{120};
 };
 
 /// Runs the agent until the coordinator ends the run. Returns the process exit status:
-/// 0 run done, 1 run stopped or failed, 2 bad input (unknown robot, bad scenario).
+/// 0 run done, 1 run stopped or failed, 2 bad input (unknown robot, bad scenario, a driver plant
+/// in a lock-step run).
 int RunAgent(const AgentOptions& options);
 
 }  // namespace mocam::services

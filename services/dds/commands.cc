@@ -5,6 +5,7 @@
 #include "services/cli/command_registry.h"
 #include "services/dds/agent_service.h"
 #include "services/dds/coordinator_service.h"
+#include "services/dds/driver_service.h"
 #include "services/dds/recorder_service.h"
 
 namespace mocam::cli {
@@ -66,10 +67,51 @@ std::function<int()> SetupAgent(CLI::App& app) {
   auto timeout = std::make_shared<int>(120);
   app.add_option("--scenario-timeout", *timeout, "seconds to wait for the scenario")
       ->check(CLI::Range(1, 86400));
+  auto plant = std::make_shared<std::string>("sim");
+  app.add_option("--plant", *plant,
+                 "sim: simulate the robot in-process (default); driver: command the robot's "
+                 "driver over DDS (cmd_vel out, pose in; real-time runs only, docs/DDS.md)")
+      ->check(CLI::IsMember({"sim", "driver"}));
   services::AddDdsOptions(app, &o->dds);
-  return [o, timeout] {
+  return [o, timeout, plant] {
     o->scenario_timeout = std::chrono::seconds(*timeout);
+    o->plant = *plant == "driver" ? services::PlantKind::kDriver : services::PlantKind::kSimulated;
     return Guarded([&] { return services::RunAgent(*o); });
+  };
+}
+
+std::function<int()> SetupDriver(CLI::App& app) {
+  auto o = std::make_shared<services::DriverOptions>();
+  app.add_option("--id", o->robot_id, "robot id whose cmd_vel it obeys and whose pose it publishes")
+      ->required();
+  auto x = std::make_shared<double>(0.0);
+  auto y = std::make_shared<double>(0.0);
+  CLI::Option* ox = app.add_option("--x", *x,
+                                   "start position x, m, world (with --y; default: "
+                                   "from the published scenario or the run)");
+  CLI::Option* oy = app.add_option("--y", *y, "start position y, m, world (with --x)");
+  app.add_option("--rate", o->rate_hz, "pose publication rate, Hz (default 50)")
+      ->check(CLI::Range(0.1, 1000.0));
+  app.add_option("--lag-s", o->lag_s,
+                 "first-order lag time constant of the velocity, s (default 0: none)")
+      ->check(CLI::Range(0.0, 60.0));
+  app.add_option("--max-speed", o->max_speed, "speed limit, m/s (default 0: none)")
+      ->check(CLI::NonNegativeNumber);
+  auto cmd_timeout = std::make_shared<int>(500);
+  app.add_option("--cmd-timeout-ms", *cmd_timeout,
+                 "stop when no command arrived for this long, ms (default 500; 0: never)")
+      ->check(CLI::Range(0, 600000));
+  auto timeout = std::make_shared<int>(120);
+  app.add_option("--scenario-timeout", *timeout,
+                 "without --x/--y: seconds to wait for the scenario")
+      ->check(CLI::Range(1, 86400));
+  services::AddDdsOptions(app, &o->dds);
+  return [o, x, y, ox, oy, cmd_timeout, timeout] {
+    if (ox->count() > 0) o->x = *x;
+    if (oy->count() > 0) o->y = *y;
+    o->command_timeout = std::chrono::milliseconds(*cmd_timeout);
+    o->scenario_timeout = std::chrono::seconds(*timeout);
+    return Guarded([&] { return services::RunDriver(*o); });
   };
 }
 
@@ -94,6 +136,10 @@ const RegisterCommand kCoordinator{
 const RegisterCommand kAgent{{"agent",
                               "One robot as its own process: its share of controller (6) over DDS",
                               41, SetupAgent}};
+const RegisterCommand kDriver{
+    {"driver",
+     "A simulated robot driver: obeys a robot's cmd_vel, publishes its pose (DDS, --plant driver)",
+     43, SetupDriver}};
 const RegisterCommand kRecorder{
     {"recorder", "Record every robot's state into trace.csv, summary.json and figures (DDS)", 42,
      SetupRecorder}};

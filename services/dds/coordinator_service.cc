@@ -117,17 +117,17 @@ class Coordinator {
     Log("published scenario " + run_.scenario.name + " (run " + std::to_string(run_.run.run_id) +
         ", " + dds::ToString(run_.run.mode) + "), waiting for " + std::to_string(expected_.size()) +
         " processes");
+    int status = 1;  // the ready check failed: STOP sent, delivered below like DONE
     if (adopted_) {
       Log("adopted run " + std::to_string(run_.run.run_id) + " under way; watching it");
       started_ = true;
-    } else {
-      if (!WaitReady()) return 1;
+    } else if (WaitReady()) {
       Command(msg::COMMAND_START, 0.0, 0, "");
       started_ = true;
       Log("all ready; start");
     }
-    const int status = Watch();
-    if (options_.expect_recorder && status != 2) WaitForRecorder();
+    if (started_) status = Watch();
+    if (started_ && options_.expect_recorder && status != 2) WaitForRecorder();
     status_.Publish(msg::PROCESS_DONE, end_reason_);
     // DONE/STOP and this status must reach everyone before the writers go with this process:
     // a sample lost now would never be repaired (seen under message loss: an agent waiting for
@@ -136,6 +136,7 @@ class Coordinator {
         !status_.WaitForAcknowledgments(std::chrono::seconds(1))) {
       Log("warning: not every process acknowledged the end of the run within 5 s");
     }
+    Log(observer_.AdmissionReport());
     return status;
   }
 

@@ -23,7 +23,9 @@ using std::chrono::milliseconds;
 
 /// Allowed rise of L between recorded instants, relative to max(1, L). Lock-step: rounding, as
 /// `mocam simulate`. Real time: each robot acts on peers' states up to one control period old
-/// (plus the delivery delay), so its velocity is a descent direction of L only up to that delay.
+/// (plus the delivery delay), so its velocity is a descent direction of L only up to that delay
+/// (the estimate of that rise and the measured runs: docs/RELIABILITY.md, "Real-time L
+/// tolerance").
 constexpr double kLockstepLTolerance = 1e-12;
 constexpr double kRealtimeLTolerance = 1e-3;
 
@@ -155,6 +157,7 @@ class Recorder {
     Log("wrote " + std::to_string(trace_.rows_written()) + " rows" +
         (samples_ ? " and " + std::to_string(samples_->rows_written()) + " samples" : "") + "; " +
         stop_reason_);
+    Log(observer_.AdmissionReport());
     return success ? 0 : 1;
   }
 

@@ -55,4 +55,8 @@ bool RunObserver::EndsRun(const core::InstantMeasures& m, std::uint64_t step, do
   return t_s >= opt.t_max_s;
 }
 
+std::string RunObserver::AdmissionReport() const {
+  return services::AdmissionReport(filter_.accepted(), filter_.rejected(), "robot");
+}
+
 }  // namespace mocam::services

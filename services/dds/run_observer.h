@@ -6,6 +6,7 @@
 /// in real time, and the rule that ends a run.
 
 #include <optional>
+#include <string>
 
 #include "common/core/lyapunov.h"
 #include "common/core/measures.h"
@@ -44,6 +45,9 @@ class RunObserver {
   bool EndsRun(const core::InstantMeasures& m, std::uint64_t step, double t_s) const;
 
   dds::StateFilter& filter() { return filter_; }
+  /// "admitted N robot samples, rejected K <cause>, ...": the filter's counts, for the log (as
+  /// an agent reports its peer samples).
+  std::string AdmissionReport() const;
   const core::LyapunovFunction& L() const { return L_; }
   bool lockstep() const { return run_.run.mode == dds::RunMode::kLockstep; }
 

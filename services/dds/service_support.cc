@@ -208,6 +208,18 @@ void Inbox::WaitAndDrain(std::chrono::steady_clock::time_point deadline,
   }
 }
 
+std::string AdmissionReport(std::uint64_t accepted, const dds::RejectCounts& rejected,
+                            const std::string& what) {
+  std::string out = "admitted " + std::to_string(accepted) + " " + what + " samples";
+  for (std::size_t c = 0; c < dds::kNumRejectCauses; ++c) {
+    if (rejected[c] > 0) {
+      out += ", rejected " + std::to_string(rejected[c]) + " " +
+             dds::ToString(static_cast<dds::RejectCause>(c));
+    }
+  }
+  return out;
+}
+
 StateReaders::StateReaders(std::shared_ptr<dds::Participant> participant,
                            const core::Scenario& scenario, const std::vector<int>& robots,
                            const dds::TopicQos& qos, Inbox* inbox, bool stages)

@@ -46,6 +46,11 @@ void AddDdsOptions(CLI::App& app, DdsCliOptions* options);
 std::shared_ptr<dds::Participant> MakeParticipant(const DdsCliOptions& options,
                                                   const std::string& name);
 
+/// "admitted N <what> samples, rejected K <cause>, ...": an admission filter's counts, for the
+/// log at the end of a process.
+std::string AdmissionReport(std::uint64_t accepted, const dds::RejectCounts& rejected,
+                            const std::string& what);
+
 /// Wall clock, ns since the Unix epoch (the stamps of every mocam message).
 std::int64_t NowUnixNs();
 

@@ -10,15 +10,17 @@
 //   dds_bench cpu         mocam's own per-sample code at robot B, on one thread, without DDS.
 //
 // Paths of the latency benchmark: bare (B echoes in the listener), mocam (below), handoff
-// (bare, but B echoes from its own thread: the hand-off alone) and inline (mocam's code run
-// in the Reader callback: no hand-off). docs/PERFORMANCE.md has the figures.
+// (bare, but B echoes from its own thread: the hand-off alone) and inbox (mocam's code, but B
+// hands each sample to its own thread through services::Inbox, as agents did before they
+// handled samples in the reader's callback). docs/PERFORMANCE.md has the figures.
 //
 // Every ping-pong runs as two processes (this binary re-executed with `child`), as robots do.
 // Robot A (the scenario's first shadowee) publishes a state; robot B (its shadower) takes it,
-// and either echoes it at once (bare) or goes the way `mocam agent` goes (mocam): Reader
-// callback → services::Inbox → the agent thread → FromMessage → StateFilter::Admit →
-// services::FromWire → runtime::RealtimeAgent::Step (the share of (6) and the plant) →
-// services::StateWriter::Publish. A takes B's state the same way and sends the next one.
+// and either echoes it at once (bare) or goes the way `mocam agent` goes (mocam): in the
+// services::StateReaders callback (a Fast DDS thread, under a lock) FromMessage →
+// StateFilter::Admit → services::FromWire → runtime::RealtimeAgent::Step (the share of (6) and
+// the plant) → services::StateWriter::Publish. A takes B's state through services::Inbox to its
+// own thread (as bare A wakes its own thread) and sends the next one.
 // Latency = time from A starting to publish sample i to B having the velocity computed from it
 // (the clocks are the same CLOCK_MONOTONIC: both processes run on this host); the round trip is
 // A's publication to A's admission of B's answer.
@@ -470,14 +472,10 @@ int RunMocamChild(const ChildOptions& o, const core::Scenario& scenario, ChildRe
   int status = 0;
   {
     services::StateWriter writer(participant, scenario, me, run.run_id, qos, lockstep);
-    // B in the "inline" path runs mocam's code in the Reader's callback (a Fast DDS thread)
-    // instead of handing the sample to its own thread through the Inbox.
-    const bool inline_echo = o.path == "inline" && !ping;
-    std::unique_ptr<services::StateReaders> readers;
-    if (!inline_echo) {
-      readers = std::make_unique<services::StateReaders>(participant, scenario,
-                                                         std::vector<int>{peer}, qos, &inbox);
-    }
+    // B in the "mocam" path runs mocam's code in the StateReaders callback (a Fast DDS
+    // thread), as `mocam agent` does; in the "inbox" path it hands each sample to its own
+    // thread through the Inbox first.
+    const bool in_callback = o.path == "mocam" && !ping;
     dds::StateFilter filter(scenario, {run.run_id, run.stale_timeout, {}});
     const core::LyapunovFunction L(scenario);
     std::vector<core::Vec2> z;
@@ -523,35 +521,30 @@ int RunMocamChild(const ChildOptions& o, const core::Scenario& scenario, ChildRe
     const int n = o.count;
     double t_s = 0.0;
     std::vector<services::InboxEvent> events;
-    std::mutex inline_mutex;
-    std::condition_variable inline_cv;
-    int inline_processed = 0;
-    std::unique_ptr<dds::Reader<msg::RobotState>> inline_reader;
-    if (inline_echo) {
+    std::mutex callback_mutex;
+    std::condition_variable callback_cv;
+    int callback_processed = 0;
+    services::StateSink to_inbox = [&inbox](services::InboxEvent e) { inbox.Push(std::move(e)); };
+    services::StateSink arrivals = to_inbox;
+    if (in_callback) {
       result->t1.assign(U(n + 1), 0);
-      dds::Reader<msg::RobotState>::Callbacks cb;
-      cb.on_sample = [&](const msg::RobotState& data, const dds::SampleMeta& meta) {
-        std::lock_guard<std::mutex> lock(inline_mutex);
-        const std::uint64_t seq = handle_state(data, meta, ids[U(peer)]);
+      arrivals = [&](services::InboxEvent e) {
+        std::lock_guard<std::mutex> lock(callback_mutex);
+        const std::uint64_t seq = handle(e);
         if (seq == 0) return;
         t_s += kStepS;
         now = Clock::now();
         const runtime::RealtimeAgent::Tick tick = agent.Step(lookup, t_s, kStepS);
         if (seq <= static_cast<std::uint64_t>(n)) result->t1[seq] = NowNs();
         publish(tick);
-        if (++inline_processed >= n) inline_cv.notify_one();
+        if (++callback_processed >= n) callback_cv.notify_one();
       };
-      cb.on_writer_lost = [&](const dds::Guid& w) {
-        std::lock_guard<std::mutex> lock(inline_mutex);
-        filter.OnWriterLost(w);
-      };
-      inline_reader = std::make_unique<dds::Reader<msg::RobotState>>(
-          participant, dds::RobotStateTopic(ids[U(peer)]), qos.reader, std::move(cb));
     }
+    auto readers = std::make_unique<services::StateReaders>(
+        participant, scenario, std::vector<int>{peer}, qos, arrivals, to_inbox);
     if (!WaitUntil(
             [&] {
-              const bool matched = (readers ? readers->AllMatched() : inline_reader->matched() > 0) &&
-                                   writer.matched() > 0;
+              const bool matched = readers->AllMatched() && writer.matched() > 0;
               if (matched) result->cpu_s = -ProcessCpuSeconds();
               return matched;
             },
@@ -585,11 +578,11 @@ int RunMocamChild(const ChildOptions& o, const core::Scenario& scenario, ChildRe
           }
         }
       }
-    } else if (inline_echo) {
-      std::unique_lock<std::mutex> lock(inline_mutex);
+    } else if (in_callback) {
+      std::unique_lock<std::mutex> lock(callback_mutex);
       const auto give_up = Clock::now() + std::chrono::seconds(30) + n * std::chrono::milliseconds(5);
-      if (!inline_cv.wait_until(lock, give_up, [&] { return inline_processed >= n; })) {
-        std::cerr << "inline echo: " << inline_processed << " of " << n << " samples (rejected "
+      if (!callback_cv.wait_until(lock, give_up, [&] { return callback_processed >= n; })) {
+        std::cerr << "mocam echo: " << callback_processed << " of " << n << " samples (rejected "
                   << result->rejected << ")\n";
         status = 3;
       }
@@ -611,7 +604,7 @@ int RunMocamChild(const ChildOptions& o, const core::Scenario& scenario, ChildRe
         }
         events.clear();
         if (processed < n && Clock::now() > give_up) {
-          std::cerr << "mocam echo: " << processed << " of " << n << " samples (rejected "
+          std::cerr << "inbox echo: " << processed << " of " << n << " samples (rejected "
                     << result->rejected << ")\n";
           status = 3;
         }
@@ -620,7 +613,7 @@ int RunMocamChild(const ChildOptions& o, const core::Scenario& scenario, ChildRe
     result->cpu_s += ProcessCpuSeconds();
     writer.WaitForAcknowledgments(std::chrono::seconds(2));
     result->bad_sockets = NonLoopbackSockets();
-    inline_reader.reset();  // its callback uses everything above
+    readers.reset();  // its callback uses everything above
   }
   return status;
 }
@@ -631,7 +624,7 @@ int RunChild(const ChildOptions& o) {
   int status = 3;
   try {
     const core::Scenario scenario = core::LoadScenarioFile(o.scenario);
-    status = o.path == "mocam" || o.path == "inline" ? RunMocamChild(o, scenario, &result)
+    status = o.path == "mocam" || o.path == "inbox" ? RunMocamChild(o, scenario, &result)
                                                      : RunBareChild(o, scenario, &result);
   } catch (const std::exception& e) {
     std::cerr << "dds_bench child " << o.role << "/" << o.path << ": " << e.what() << "\n";
@@ -748,7 +741,7 @@ struct Driver {
                                     "--qos",   qos,       "--domain",    std::to_string(domain),
                                     "--count", std::to_string(count),   "--out", out,
                                     "--scenario", scenario};
-      if ((path == "mocam" || path == "inline") && transport == "udp") {
+      if ((path == "mocam" || path == "inbox") && transport == "udp") {
         a.push_back("--profiles-dir");
         a.push_back(udp_profiles_dir);
       }
@@ -861,7 +854,7 @@ int RunLatency(const LatencyOptions& o) {
     double cpu_us_per_exchange_sum = 0;
   };
   std::map<std::string, Acc> acc;  // key transport/qos/path
-  const std::vector<std::string> paths{"bare", "handoff", "mocam", "inline"};
+  const std::vector<std::string> paths{"bare", "handoff", "mocam", "inbox"};
   const int per_round = (o.samples + o.rounds - 1) / o.rounds;
   for (int round = 0; round < o.rounds; ++round) {
     for (const std::string& t : o.transports) {
@@ -1347,7 +1340,7 @@ int main(int argc, char** argv) {
   c->add_option("--role", child.role)->required()->check(CLI::IsMember({"ping", "echo"}));
   c->add_option("--path", child.path)
       ->required()
-      ->check(CLI::IsMember({"bare", "handoff", "mocam", "inline"}));
+      ->check(CLI::IsMember({"bare", "handoff", "mocam", "inbox"}));
   c->add_option("--transport", child.transport)->required()->check(CLI::IsMember({"shm", "udp"}));
   c->add_option("--qos", child.qos)->required()->check(CLI::IsMember({"lockstep", "realtime"}));
   c->add_option("--domain", child.domain)->check(CLI::Range(200, 230));

@@ -141,7 +141,7 @@ if core:
 lat = load("latency.json")
 if lat:
     for r in lat["rows"]:
-        b, m, h, i = r["bare"], r["mocam"], r["handoff"], r["inline"]
+        b, m, h, i = r["bare"], r["mocam"], r["handoff"], r["inbox"]
         what = "%s %s %s" % (r["transport"], r["qos"], r["metric"])
         for q, key, limit in (("p50", "p50_us", 1.10), ("p99", "p99_us", 1.5), ("p99.9", "p999_us", None)):
             ratio = m[key] / b[key] if b[key] else 0
@@ -149,7 +149,7 @@ if lat:
             if r["metric"] == "one-way" and limit:
                 target = "<= %.2fx: %s" % (limit, "met" if ratio <= limit else "NOT met")
             row("latency (us)", "%s %s" % (what, q), "%.1f" % m[key], "%.1f" % b[key],
-                "%.2fx (hand-off %.2fx, inline %.2fx)" % (ratio, h[key] / b[key] if b[key] else 0,
+                "%.2fx (hand-off %.2fx, inbox %.2fx)" % (ratio, h[key] / b[key] if b[key] else 0,
                                                           i[key] / b[key] if b[key] else 0), target)
     row("latency (us)", "samples per path and configuration", str(lat["rows"][0]["mocam"]["samples"]))
 for name in ("paper-scenario-1", "eight-robots-obstacles"):

@@ -37,3 +37,7 @@ target_compile_definitions(multiprocess_test
                            PRIVATE MOCAM_DDS_TEST_CHILD="$<TARGET_FILE:dds_test_child>"
                                    MOCAM_DDS_PROFILES_SOURCE_DIR="${PROJECT_SOURCE_DIR}/deploy/profiles")
 add_dependencies(multiprocess_test dds_test_child)
+
+# The robot driver seam (services/dds/driver_plant.h): domain 230.
+mocam_add_test(driver_plant_test SOURCES driver_plant_test.cc
+               LIBS mocam_dds_test_support mocam_services LABELS dds)

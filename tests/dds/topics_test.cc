@@ -21,6 +21,12 @@ TEST(Topics, StageAndResumeTopicsPerRobotAreNotStateTopics) {
   EXPECT_FALSE(RobotIdOfStateTopic(RobotStageTopic("r1")).has_value());
   EXPECT_FALSE(RobotIdOfStateTopic(RobotResumeTopic("r1")).has_value());
   EXPECT_THROW(RobotStageTopic("1r"), std::invalid_argument);
+  EXPECT_EQ(RobotCmdVelTopic("prey"), "rt/mocam/robot/prey/cmd_vel");
+  EXPECT_EQ(RobotPoseTopic("prey"), "rt/mocam/robot/prey/pose");
+  EXPECT_FALSE(RobotIdOfStateTopic(RobotCmdVelTopic("r1")).has_value());
+  EXPECT_FALSE(RobotIdOfStateTopic(RobotPoseTopic("r1")).has_value());
+  EXPECT_THROW(RobotCmdVelTopic("a/b"), std::invalid_argument);
+  EXPECT_THROW(RobotPoseTopic(""), std::invalid_argument);
 }
 
 TEST(Topics, RobotIdsAreRos2NameTokens) {

@@ -39,10 +39,10 @@ mocam_integration_test(lockstep_two_hunters_one_prey
 mocam_integration_test(lockstep_two_prey_three_hunters
   ARGS ${S}/two-prey-three-hunters.yaml lockstep ENV EXPECT_EQUAL_TO_SIMULATE=1)
 mocam_integration_test(realtime_paper2
-  ARGS ${S}/paper-scenario-2.yaml realtime --time-scale 10 --rate 50 ENV RT_L_TOLERANCE=1e-3)
+  ARGS ${S}/paper-scenario-2.yaml realtime --time-scale 10 --rate 50 ENV EXPECT_L_MONOTONE=1)
 # The mode, rate and time scale come from the scenario's run block here.
 mocam_integration_test(realtime_eight_robots
-  ARGS ${S}/eight-robots-obstacles.yaml from-scenario ENV RT_L_TOLERANCE=1e-3)
+  ARGS ${S}/eight-robots-obstacles.yaml from-scenario ENV EXPECT_L_MONOTONE=1)
 mocam_integration_test(late_joining_agent ARGS ${S}/paper-scenario-1.yaml lockstep
   ENV LATE_AGENT=hunter LATE_DELAY=3 EXPECT_EQUAL_TO_SIMULATE=1)
 mocam_integration_test(rogue_flood ARGS ${S}/paper-scenario-2.yaml lockstep
@@ -89,3 +89,29 @@ if(NOT MOCAM_MESSAGE_LOSS_TESTS)
       integration.fault_message_loss_${percent}_realtime PROPERTIES DISABLED TRUE)
   endforeach()
 endif()
+
+# The coordinator's failure paths (docs/RELIABILITY.md, "Failure paths"): each ends the run
+# non-zero and every process it started with it. Domains 226..229, fixed.
+set(MOCAM_IT_DOMAIN 225)
+# A robot whose agent never starts; the ready check gives up after 5 s.
+mocam_integration_test(coordinator_ready_timeout SCRIPT coordinator_ready_timeout.sh
+  ARGS ${S}/paper-scenario-1.yaml hunter 5)
+# An agent SIGKILLed and never restarted, real time: STOP after the 3 s lost timeout.
+mocam_integration_test(fault_agent_silent_realtime SCRIPT fault_agent_silent.sh
+  ARGS ${S}/paper-scenario-2.yaml hunter 3 --time-scale 5 --rate 50
+  ENV MOCAM_RELIABILITY_DIR=${MOCAM_RELIABILITY_DIR})
+# t_max 10 s, where paper scenario 1 converges at t = 85.87 s: DONE at t_max, exit 1.
+mocam_integration_test(t_max_not_converged_lockstep SCRIPT t_max_not_converged.sh
+  ARGS ${S}/paper-scenario-1.yaml lockstep 10)
+# Bad scenario files: exit 2 before joining DDS (the domain is the control run's).
+mocam_integration_test(coordinator_bad_scenario SCRIPT coordinator_bad_scenario.sh
+  ARGS ${S}/paper-scenario-1.yaml)
+
+# The robot driver seam (docs/DDS.md, "Robot drivers"): the shadowee's agent with --plant driver
+# and `mocam driver` as its robot; the driver is killed mid-run and restarted. Domain 231, fixed
+# (230: tests/dds/driver_plant_test; 232, the port formula's last domain, did not work:
+# "Calculated port number is too high").
+set(MOCAM_IT_DOMAIN 230)
+mocam_integration_test(driver_plant_realtime SCRIPT driver_run.sh
+  ARGS ${S}/paper-scenario-2.yaml prey --time-scale 5 --rate 50
+  ENV KILL_DRIVER=1 MOCAM_RELIABILITY_DIR=${MOCAM_RELIABILITY_DIR})

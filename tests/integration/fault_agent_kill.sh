@@ -8,7 +8,7 @@
 # loss and serves a resume point; the restarted VICTIM resumes from it and the run completes and
 # converges. Lock-step: the trace still equals `mocam simulate` to 1e-9, and no step is missing
 # from it (the replay from the resume point fills what the killed process took with it).
-# Real time: L non-increasing within RT_L_TOLERANCE (as the real-time tests).
+# Real time: L non-increasing within the recorder's tolerance (as the real-time tests).
 here=$(cd "$(dirname "$0")" && pwd)
 source "$here/lib.sh"
 scenario=$1; mode=$2; victim=$3; dependent=$4; shift 4

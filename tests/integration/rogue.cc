@@ -1,12 +1,30 @@
 // mocam_rogue: a hostile process for the multi-process tests. It joins a run's domain, learns
 // the run from the published scenario, and floods the state topic of one robot with bad
 // samples, cycling through: a non-finite number, the wrong run, the wrong role, a valid-looking
-// state published by another robot's process, and a second source claiming the robot while its
-// own agent is alive. Every one must be rejected and counted by the receivers and never reach a
-// controller. Stops at the run's end or after --seconds.
+// state published by another robot's process, a second source claiming the robot while its own
+// agent is alive, a sample of an unknown robot id (`ghost`) on the target's topic, and a sample
+// under the target's own participant name and incarnation whose sequence number goes backwards.
+// Every one must be rejected and counted by the receivers and never reach a controller. Stops at
+// the run's end or after --seconds; prints what it sent and how many readers matched each topic.
+//
+// Two causes of the admission filter (common/dds/state_filter.h) cannot be reached from another
+// process, and the rogue shows why:
+//  - unknown_robot: it also publishes `ghost` on ghost's own topic (rt/mocam/robot/ghost/state),
+//    but no process reads that topic (agents read their peers' topics, the coordinator and the
+//    recorder the scenario's robots'), so the sample reaches no filter ("readers matched" 0). On
+//    the target's topic the same sample is counted wrong_topic (the check before unknown_robot)
+//    in real time; in lock-step the readers keep one instance (StateQosForRun), so their cache
+//    drops it before any filter.
+//  - out_of_order: order is checked within the bound source only, a writer GUID and an
+//    incarnation. The backwards sample carries the genuine agent's participant name and
+//    incarnation, but comes from the rogue's own DataWriter (a separate process cannot publish
+//    from the genuine one's GUID without forging it, which would corrupt that writer's reliable
+//    stream), so it is counted foreign_incarnation. tests/dds/state_filter_test.cc covers
+//    out_of_order.
 //
 //   mocam_rogue --target ROBOT --impersonate OTHER [--seconds S] [--rate HZ] [--domain N]
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -93,9 +111,16 @@ int RogueMain(int argc, char** argv) {
       }
     }
   }
+  std::printf("rogue: the run is under way (START seen: %d, %s seen: %d); flooding\n", started,
+              target.c_str(), seen);
   std::this_thread::sleep_for(std::chrono::milliseconds(200));
   dds::Writer<msg::RobotState> from_other(as_other, topic, qos.writer);
   dds::Writer<msg::RobotState> from_twin(as_twin, topic, qos.writer);
+  const std::string ghost_topic = dds::RobotStateTopic("ghost");
+  dds::Writer<msg::RobotState> to_ghost(as_other, ghost_topic, qos.writer);
+  // The ghost sample on the target's topic has a writer of its own: its one instance (ghost)
+  // then never competes with the target's in a writer's resource limits.
+  dds::Writer<msg::RobotState> ghost_on_target(as_other, topic, qos.writer);
 
   dds::RobotStateSample base;
   base.robot_id = target;
@@ -106,14 +131,27 @@ int RogueMain(int argc, char** argv) {
   base.stage = 0;
   base.position = {1.0, 2.0};
   base.r = 1.0;
-  const char* kinds[] = {"non_finite",   "wrong_run",           "wrong_role",
-                         "wrong_sender", "foreign_incarnation", "unknown_robot"};
-  constexpr int kKinds = 6;
-  std::uint64_t sent[kKinds] = {0, 0, 0, 0, 0, 0};
+  const char* kinds[] = {"non_finite",          "wrong_run",   "wrong_role", "wrong_sender",
+                         "foreign_incarnation", "wrong_topic", "backwards",  "ghost_own_topic"};
+  constexpr int kKinds = 8;
+  std::uint64_t sent[kKinds] = {};
   const auto period = std::chrono::duration<double>(1.0 / rate_hz);
   const Clock::time_point end = Clock::now() + std::chrono::duration_cast<Clock::duration>(
                                                    std::chrono::duration<double>(seconds));
   std::uint64_t sequence = 1000000;  // far ahead of any real agent
+  // The genuine agent's newest sample (its incarnation and highest sequence number so far).
+  std::uint64_t genuine_incarnation = 0;
+  std::uint64_t genuine_sequence = 0;
+  const std::string target_name = dds::AgentParticipantName(target);
+  auto note_genuine = [&](const services::InboxEvent& e) {
+    const auto* a = std::get_if<services::StateArrival>(&e);
+    if (a == nullptr || a->meta.sender != target_name) return;
+    const std::uint64_t inc = a->data.incarnation();
+    if (inc == base.incarnation || a->data.sequence_number() >= 1000000) return;  // ours
+    if (inc != genuine_incarnation) genuine_sequence = 0;  // a restarted agent
+    genuine_incarnation = inc;
+    genuine_sequence = std::max(genuine_sequence, a->data.sequence_number());
+  };
   bool over = false;
   for (std::uint64_t n = 0; !over && !services::StopRequested() && Clock::now() < end; ++n) {
     dds::RobotStateSample s = base;
@@ -132,29 +170,53 @@ int RogueMain(int argc, char** argv) {
                                                      : dds::RobotRole::kShadowee;
         break;
       case 5:
+      case 7:
         s.robot_id = "ghost";
-        break;  // lock-step's one-instance limit may refuse it at DDS
+        break;
+      case 6:
+        // Behind the genuine agent's newest sample, in its incarnation.
+        s.incarnation = genuine_incarnation;
+        s.sequence_number = genuine_sequence > 1 ? genuine_sequence - 1 : 0;
+        break;
       default:
         break;
     }
-    const bool ok = (kind == 4 ? from_twin : from_other).Write(dds::ToMessage(s));
+    bool ok = false;
+    if (kind == 7) {
+      ok = to_ghost.Write(dds::ToMessage(s));
+    } else if (kind == 5) {
+      ok = ghost_on_target.Write(dds::ToMessage(s));
+    } else if (kind == 6) {
+      ok = genuine_incarnation != 0 && from_twin.Write(dds::ToMessage(s));
+    } else {
+      ok = (kind == 4 ? from_twin : from_other).Write(dds::ToMessage(s));
+    }
     if (ok) ++sent[kind];
     std::vector<services::InboxEvent> events;
     inbox.WaitAndDrain(Clock::now() + std::chrono::duration_cast<Clock::duration>(period), &events);
     for (const auto& e : events) {
+      note_genuine(e);
       if (const auto c = services::ControlOf(e, run->run.run_id)) {
-        over = c->command() == msg::COMMAND_DONE || c->command() == msg::COMMAND_STOP;
+        over = over || c->command() == msg::COMMAND_DONE || c->command() == msg::COMMAND_STOP;
       }
     }
   }
+  std::printf("rogue: %s\n", over ? "the run is over" : "stopped flooding (time or signal)");
   std::printf("rogue sent:");
   for (int k = 0; k < kKinds; ++k)
     std::printf(" %s=%llu", kinds[k], static_cast<unsigned long long>(sent[k]));
   std::printf("\n");
+  // The rogue's own reader of the target's topic is among the target topic's readers.
+  std::printf("readers matched: %s %zu, %s %zu\n", topic.c_str(), from_other.matched(),
+              ghost_topic.c_str(), to_ghost.matched());
   return 0;
 }
 
 }  // namespace
 }  // namespace mocam
 
-int main(int argc, char** argv) { return mocam::RogueMain(argc, argv); }
+int main(int argc, char** argv) {
+  // Line by line into the test's log, so a rogue that has to be killed leaves what it got to.
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);
+  return mocam::RogueMain(argc, argv);
+}

@@ -6,8 +6,9 @@
 #
 # Environment knobs: LATE_AGENT=<id> and LATE_DELAY=<s> start that agent late; ROGUE_TARGET and
 # ROGUE_AS run mocam_rogue against the run; EXPECT_EQUAL_TO_SIMULATE=1 compares the trace with
-# `mocam simulate` to 1e-9; RT_L_TOLERANCE=<rel> checks L non-increasing within that relative
-# tolerance between recorded rows (real time).
+# `mocam simulate` to 1e-9; EXPECT_L_MONOTONE=1 requires the recorder's verdict that L never
+# rose between recorded rows by more than its tolerance (real time: 1e-3 · max(1, L), the
+# recorder's kRealtimeLTolerance, docs/RELIABILITY.md "Real-time L tolerance").
 here=$(cd "$(dirname "$0")" && pwd)
 source "$here/lib.sh"
 scenario=$1; mode=$2; shift 2
@@ -52,18 +53,48 @@ if [[ ${EXPECT_EQUAL_TO_SIMULATE:-0} == 1 ]]; then
   "$MOCAM_TRACE_COMPARE" "$WORK/run/trace.csv" "$WORK/sim/trace.csv" --tolerance 1e-9 ||
     fail "the distributed trace differs from mocam simulate"
 fi
-if [[ -n ${RT_L_TOLERANCE:-} ]]; then
-  grep -E '"(L_monotone|max_L_increase|max_ccl_deviation|t_end)"' "$WORK/run/summary.json"
+if [[ ${EXPECT_L_MONOTONE:-0} == 1 ]]; then
+  grep -E '"(L_monotone|L_monotone_tolerance|max_L_increase|max_ccl_deviation|t_end)"' \
+    "$WORK/run/summary.json"
   grep -q '"L_monotone": true' "$WORK/run/summary.json" ||
-    fail "L rose by more than the tolerance ${RT_L_TOLERANCE} x max(1, L)"
+    fail "L rose by more than the recorder's tolerance x max(1, L)"
 fi
 if [[ -n ${ROGUE_TARGET:-} ]]; then
   wait_for rogue 30
+  ((STATUS == 0)) || fail "the rogue exited with $STATUS"
   cat "$WORK/rogue.log"
-  for id in $(robot_ids "$scenario"); do grep -h "admitted" "$WORK/agent_$id.log" || true; done
-  for cause in non_finite wrong_run wrong_role wrong_sender foreign_incarnation; do
-    grep -hq "rejected [0-9]* $cause" "$WORK"/agent_*.log ||
-      fail "no agent counted rejected $cause samples"
+  sent=$(grep "^rogue sent:" "$WORK/rogue.log") || fail "the rogue did not say what it sent"
+  # Nobody reads an unknown robot's own topic (the rogue's writer there matched no reader), while
+  # the target's topic has readers: the coordinator, the recorder, the agents needing the target
+  # and the rogue's own.
+  grep -qE "rt/mocam/robot/ghost/state 0$" "$WORK/rogue.log" ||
+    fail "a reader matched the ghost robot's topic"
+  matched=$(sed -nE "s|.*rt/mocam/robot/$ROGUE_TARGET/state ([0-9]+),.*|\1|p" "$WORK/rogue.log")
+  ((${matched:-0} >= 3)) || fail "the target's topic had ${matched:-no} readers matched, not >= 3"
+  # Each receiver of the target's topic counts every kind the rogue sent, under its cause (the
+  # backwards sample comes from another writer than the bound source: foreign_incarnation).
+  declare -A cause_of=([non_finite]=non_finite [wrong_run]=wrong_run [wrong_role]=wrong_role
+    [wrong_sender]=wrong_sender [foreign_incarnation]=foreign_incarnation
+    [wrong_topic]=wrong_topic [backwards]=foreign_incarnation)
+  # Lock-step state readers keep one instance (the topic's robot): the ghost sample on the
+  # target's topic is dropped by their cache before any filter sees it. Real-time readers keep 4
+  # and count it wrong_topic.
+  [[ $mode == lockstep ]] && unset 'cause_of[wrong_topic]'
+  receivers=(coordinator recorder)
+  for id in $(robot_ids "$scenario"); do
+    grep -q "state topic of $ROGUE_TARGET" "$WORK/agent_$id.log" && receivers+=("agent_$id")
+  done
+  ((${#receivers[@]} >= 3)) || fail "no agent counted a rejection on $ROGUE_TARGET's topic"
+  for receiver in "${receivers[@]}"; do
+    report=$(grep -E "^admitted [0-9]+ (peer|robot) samples" "$WORK/$receiver.log") ||
+      fail "$receiver did not report its admissions"
+    echo "$receiver: $report"
+    for kind in "${!cause_of[@]}"; do
+      n=$(sed -nE "s/.* $kind=([0-9]+).*/\1/p" <<<"$sent")
+      ((${n:-0} > 0)) || fail "the rogue sent no $kind sample"
+      grep -qE "rejected [0-9]+ ${cause_of[$kind]}(,|$)" <<<"$report" ||
+        fail "$receiver counted no ${cause_of[$kind]} (the rogue sent $n $kind)"
+    done
   done
 fi
 echo "PASS"

@@ -1,0 +1,166 @@
+// The plant seam (common/runtime/plant.h): the freshness rule of a measured plant, the real-time
+// agent holding still while its own plant is not fresh, and the point mass of the simulated
+// robot driver (common/runtime/driven_point_mass.h).
+
+#include "common/runtime/plant.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "common/runtime/driven_point_mass.h"
+#include "common/runtime/realtime_agent.h"
+#include "tests/support/paper_scenarios.h"
+
+namespace mocam::runtime {
+namespace {
+
+TEST(MeasurementFreshTest, MissingOrOlderThanTheTimeoutIsNotFresh) {
+  std::string why;
+  EXPECT_FALSE(MeasurementFresh(std::nullopt, 0.5, "pose from the driver of prey", &why));
+  EXPECT_EQ(why, "no pose from the driver of prey");
+  EXPECT_FALSE(MeasurementFresh(0.8124, 0.5, "pose from the driver of prey", &why));
+  EXPECT_EQ(why, "pose from the driver of prey is 812 ms old (timeout 500 ms)");
+  why.clear();
+  EXPECT_TRUE(MeasurementFresh(0.5, 0.5, "pose", &why));
+  EXPECT_TRUE(MeasurementFresh(0.0, 0.5, "pose", nullptr));
+  EXPECT_EQ(why, "");
+  EXPECT_FALSE(MeasurementFresh(0.51, 0.5, "pose", nullptr));
+}
+
+TEST(SimulatedPlantTest, AlwaysFresh) {
+  SimulatedPlant plant({1, 2});
+  std::string why = "untouched";
+  EXPECT_TRUE(plant.Fresh(&why));
+  EXPECT_EQ(why, "untouched");
+}
+
+/// A plant whose measurement the test controls: moves as commanded, fresh or not at will.
+class MeasuredPlant final : public Plant {
+ public:
+  explicit MeasuredPlant(Vec2 z) : z_(z) {}
+  Vec2 Position() const override { return z_; }
+  void Command(const Vec2& v, double dt_s) override {
+    last_command_ = v;
+    z_ += v * dt_s;
+  }
+  bool Fresh(std::string* why) const override {
+    if (!fresh_ && why != nullptr) *why = "pose from the driver of prey is 900 ms old";
+    return fresh_;
+  }
+  bool fresh_ = true;
+  Vec2 last_command_{0, 0};
+
+ private:
+  Vec2 z_;
+};
+
+TEST(RealtimeAgentPlantTest, HoldsWithThePlantsReasonWhileNotFreshAndResumes) {
+  const core::Scenario s = testing::PaperScenario1();
+  const core::LyapunovFunction L(s);
+  MeasuredPlant plant(s.shadowees[0].initial_position);
+  RealtimeAgent prey(L, 0, &plant, 0.3, 1.0);
+  RobotSample hunter;
+  hunter.robot = 1;
+  hunter.r = 10.0;
+  hunter.theta = 0.0;
+  hunter.position = {10.0, 0.0};
+  auto fresh_peer = [&](int) -> std::optional<PeerState> { return PeerState{hunter, 0.01}; };
+
+  RealtimeAgent::Tick tick = prey.Step(fresh_peer, 0.02, 0.02);
+  ASSERT_FALSE(tick.holding) << tick.reason;
+  EXPECT_GT(plant.last_command_.norm(), 0.0);
+
+  plant.fresh_ = false;  // the driver went silent; the peer is still fresh
+  tick = prey.Step(fresh_peer, 0.04, 0.02);
+  EXPECT_TRUE(tick.holding);
+  EXPECT_EQ(tick.reason, "pose from the driver of prey is 900 ms old");
+  EXPECT_EQ(plant.last_command_, Vec2(0, 0));  // a zero command: the robot is told to stop
+  EXPECT_EQ(tick.sample.input, Vec2(0, 0));
+  EXPECT_EQ(tick.sample.velocity, Vec2(0, 0));
+
+  // A missing peer as well: the plant's reason comes first (own position is needed first).
+  auto none = [](int) -> std::optional<PeerState> { return std::nullopt; };
+  tick = prey.Step(none, 0.06, 0.02);
+  EXPECT_TRUE(tick.holding);
+  EXPECT_EQ(tick.reason, "pose from the driver of prey is 900 ms old");
+
+  plant.fresh_ = true;
+  tick = prey.Step(fresh_peer, 0.08, 0.02);
+  EXPECT_FALSE(tick.holding);
+  EXPECT_EQ(tick.reason, "");
+  EXPECT_GT(plant.last_command_.norm(), 0.0);
+}
+
+TEST(DrivenPointMassTest, WithoutLagMovesExactlyAsCommanded) {
+  DrivenPointMass body({1, 2}, {});
+  EXPECT_EQ(body.position(), Vec2(1, 2));
+  ASSERT_TRUE(body.SetCommand({0.5, -1.0}, 0.0));
+  body.Advance(0.1, 0.1);
+  EXPECT_NEAR(body.position().x(), 1.05, 1e-12);
+  EXPECT_NEAR(body.position().y(), 1.9, 1e-12);
+  EXPECT_EQ(body.velocity(), Vec2(0.5, -1.0));
+  EXPECT_FALSE(body.SetCommand({std::nan(""), 0.0}, 0.2));  // ignored
+  EXPECT_EQ(body.command(), Vec2(0.5, -1.0));
+}
+
+TEST(DrivenPointMassTest, SpeedLimitScalesTheCommandUniformly) {
+  DrivenPointMass::Options o;
+  o.max_speed = 1.0;
+  DrivenPointMass body({0, 0}, o);
+  body.SetCommand({3.0, 4.0}, 0.0);
+  EXPECT_NEAR(body.command().x(), 0.6, 1e-12);
+  EXPECT_NEAR(body.command().y(), 0.8, 1e-12);
+  body.SetCommand({0.3, 0.4}, 0.0);  // under the limit: unchanged
+  EXPECT_EQ(body.command(), Vec2(0.3, 0.4));
+}
+
+TEST(DrivenPointMassTest, LagIsIntegratedExactlyWhateverTheStep) {
+  DrivenPointMass::Options o;
+  o.lag_s = 0.2;
+  DrivenPointMass coarse({0, 0}, o);
+  DrivenPointMass fine({0, 0}, o);
+  coarse.SetCommand({1.0, 0.0}, 0.0);
+  fine.SetCommand({1.0, 0.0}, 0.0);
+  coarse.Advance(0.4, 0.4);
+  for (int i = 1; i <= 400; ++i) fine.Advance(i * 0.001, 0.001);
+  // v(t) = 1 − e^{−t/τ}; x(t) = t − τ (1 − e^{−t/τ}).
+  const double v = 1.0 - std::exp(-2.0);
+  const double x = 0.4 - 0.2 * (1.0 - std::exp(-2.0));
+  EXPECT_NEAR(coarse.velocity().x(), v, 1e-12);
+  EXPECT_NEAR(coarse.position().x(), x, 1e-12);
+  EXPECT_NEAR(fine.velocity().x(), v, 1e-9);
+  EXPECT_NEAR(fine.position().x(), x, 1e-9);
+  EXPECT_EQ(coarse.position().y(), 0.0);
+}
+
+TEST(DrivenPointMassTest, WatchdogStopsTheRobotWhenCommandsStop) {
+  DrivenPointMass::Options o;
+  o.command_timeout_s = 0.5;
+  DrivenPointMass body({0, 0}, o);
+  body.SetCommand({1.0, 0.0}, 0.0);
+  body.Advance(0.5, 0.5);  // exactly at the timeout: still moving
+  EXPECT_NEAR(body.position().x(), 0.5, 1e-12);
+  EXPECT_FALSE(body.timed_out());
+  body.Advance(0.6, 0.1);  // past it: stopped
+  EXPECT_TRUE(body.timed_out());
+  EXPECT_NEAR(body.position().x(), 0.5, 1e-12);
+  EXPECT_EQ(body.velocity(), Vec2(0, 0));
+  body.SetCommand({0.0, 2.0}, 0.7);  // a new command moves it again
+  EXPECT_FALSE(body.timed_out());
+  body.Advance(0.8, 0.1);
+  EXPECT_NEAR(body.position().y(), 0.2, 1e-12);
+}
+
+TEST(DrivenPointMassTest, RejectsBadOptions) {
+  DrivenPointMass::Options o;
+  o.lag_s = -1;
+  EXPECT_THROW(DrivenPointMass({0, 0}, o), std::invalid_argument);
+  o.lag_s = 0;
+  o.max_speed = std::nan("");
+  EXPECT_THROW(DrivenPointMass({0, 0}, o), std::invalid_argument);
+  EXPECT_THROW(DrivenPointMass({std::nan(""), 0}, {}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace mocam::runtime
