@@ -82,14 +82,7 @@ if [[ ${KILL_DRIVER:-0} == 1 ]]; then
   driver_log=driver_restarted
 fi
 
-wait_for coordinator 300
-coordinator_status=$STATUS
-wait_for recorder 60
-recorder_status=$STATUS
-for id in $(robot_ids "$scenario"); do
-  wait_for "agent_$id" 30
-  ((STATUS == 0)) || fail "agent $id exited with $STATUS"
-done
+wait_for_team "$scenario" 300
 ((coordinator_status == 0)) || fail "coordinator exited with $coordinator_status"
 ((recorder_status == 0)) || fail "recorder exited with $recorder_status"
 grep -q '"converged": true' "$WORK/run/summary.json" || fail "summary: not converged"

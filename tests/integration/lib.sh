@@ -198,3 +198,18 @@ trap 'exit 130' INT TERM
 
 # robot_ids FILE: the robot ids of a scenario, one per line.
 robot_ids() { "$MOCAM" validate --robots "$1"; }
+
+# Waits for the processes of a run of scenario $1 started with `start`: the coordinator (up to
+# $2 s, default 300), the recorder and every agent; fails if an agent exited non-zero. Sets
+# coordinator_status and recorder_status for the caller to judge.
+wait_for_team() {
+  local scenario=$1 coordinator_timeout=${2:-300} id
+  wait_for coordinator "$coordinator_timeout"
+  coordinator_status=$STATUS
+  wait_for recorder 60
+  recorder_status=$STATUS
+  for id in $(robot_ids "$scenario"); do
+    wait_for "agent_$id" 30
+    ((STATUS == 0)) || fail "agent $id exited with $STATUS"
+  done
+}

@@ -29,13 +29,8 @@ start coordinator "$MOCAM" coordinator "$short" --mode "$mode" "$@"
 start recorder "$MOCAM" recorder --out "$WORK/run" --no-plot
 for id in $(robot_ids "$short"); do start "agent_$id" "$MOCAM" agent --id "$id"; done
 
-wait_for coordinator 120
-coordinator_status=$STATUS
-wait_for recorder 60
-recorder_status=$STATUS
+wait_for_team "$short" 120  # each agent exits 0: DONE ends an agent with 0
 for id in $(robot_ids "$short"); do
-  wait_for "agent_$id" 30
-  ((STATUS == 0)) || fail "agent $id exited with $STATUS (DONE ends an agent with 0)"
   grep -q "run done: t_max reached without convergence" "$WORK/agent_$id.log" ||
     fail "agent $id did not log the coordinator's DONE"
 done

@@ -32,14 +32,7 @@ if [[ -n ${ROGUE_TARGET:-} ]]; then
     --rate 100  # thousands of bad samples per run, without starving 2 cores
 fi
 
-wait_for coordinator 300
-coordinator_status=$STATUS
-wait_for recorder 60
-recorder_status=$STATUS
-for id in $(robot_ids "$scenario"); do
-  wait_for "agent_$id" 30
-  ((STATUS == 0)) || fail "agent $id exited with $STATUS"
-done
+wait_for_team "$scenario" 300
 ((coordinator_status == 0)) || fail "coordinator exited with $coordinator_status"
 ((recorder_status == 0)) || fail "recorder exited with $recorder_status"
 grep -E "ready check passed|done:" "$WORK/coordinator.log"
