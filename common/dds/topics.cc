@@ -10,6 +10,19 @@ constexpr std::string_view kStateSuffix = "/state";
 
 bool IsAsciiLetter(char c) { return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z'); }
 bool IsAsciiDigit(char c) { return c >= '0' && c <= '9'; }
+
+/// `rt/mocam/robot/<robot_id><suffix>`; throws std::invalid_argument unless IsValidRobotId.
+std::string RobotTopic(std::string_view robot_id, std::string_view suffix) {
+  if (!IsValidRobotId(robot_id)) {
+    throw std::invalid_argument("robot id '" + std::string(robot_id) +
+                                "' cannot name a DDS topic: it must be 1..64 characters "
+                                "[A-Za-z][A-Za-z0-9_]*");
+  }
+  std::string topic(kStatePrefix);
+  topic += robot_id;
+  topic += suffix;
+  return topic;
+}
 }  // namespace
 
 bool IsValidRobotId(std::string_view id) {
@@ -21,40 +34,16 @@ bool IsValidRobotId(std::string_view id) {
 }
 
 std::string RobotStateTopic(std::string_view robot_id) {
-  if (!IsValidRobotId(robot_id)) {
-    throw std::invalid_argument("robot id '" + std::string(robot_id) +
-                                "' cannot name a DDS topic: it must be 1..64 characters "
-                                "[A-Za-z][A-Za-z0-9_]*");
-  }
-  std::string topic(kStatePrefix);
-  topic += robot_id;
-  topic += kStateSuffix;
-  return topic;
+  return RobotTopic(robot_id, kStateSuffix);
 }
 
-std::string RobotStageTopic(std::string_view robot_id) {
-  std::string topic = RobotStateTopic(robot_id);
-  topic.replace(topic.size() - kStateSuffix.size(), kStateSuffix.size(), "/stage");
-  return topic;
-}
+std::string RobotStageTopic(std::string_view robot_id) { return RobotTopic(robot_id, "/stage"); }
 
-std::string RobotResumeTopic(std::string_view robot_id) {
-  std::string topic = RobotStateTopic(robot_id);
-  topic.replace(topic.size() - kStateSuffix.size(), kStateSuffix.size(), "/resume");
-  return topic;
-}
+std::string RobotResumeTopic(std::string_view robot_id) { return RobotTopic(robot_id, "/resume"); }
 
-std::string RobotCmdVelTopic(std::string_view robot_id) {
-  std::string topic = RobotStateTopic(robot_id);
-  topic.replace(topic.size() - kStateSuffix.size(), kStateSuffix.size(), "/cmd_vel");
-  return topic;
-}
+std::string RobotCmdVelTopic(std::string_view robot_id) { return RobotTopic(robot_id, "/cmd_vel"); }
 
-std::string RobotPoseTopic(std::string_view robot_id) {
-  std::string topic = RobotStateTopic(robot_id);
-  topic.replace(topic.size() - kStateSuffix.size(), kStateSuffix.size(), "/pose");
-  return topic;
-}
+std::string RobotPoseTopic(std::string_view robot_id) { return RobotTopic(robot_id, "/pose"); }
 
 std::optional<std::string> RobotIdOfStateTopic(std::string_view topic) {
   if (topic.size() <= kStatePrefix.size() + kStateSuffix.size() ||

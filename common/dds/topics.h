@@ -52,6 +52,8 @@ std::string RobotCmdVelTopic(std::string_view robot_id);
 /// its agent, geometry_msgs/PoseStamped, the measured pose in the world frame. Throws
 /// std::invalid_argument unless IsValidRobotId.
 std::string RobotPoseTopic(std::string_view robot_id);
+/// The header.frame_id of every pose on a RobotPoseTopic: the scenario's world frame.
+inline constexpr const char* kPoseFrameId = "world";
 
 /// The robot id of a state topic name, or nullopt if `topic` is not one.
 std::optional<std::string> RobotIdOfStateTopic(std::string_view topic);

@@ -8,8 +8,10 @@
 /// feeds it commands and wall-clock time and publishes its position.
 
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 
+#include "common/core/controller.h"
 #include "common/core/scenario.h"
 
 namespace mocam::runtime {
@@ -42,11 +44,9 @@ class DrivenPointMass {
   /// ignored (returns false) and the previous one stays in force until the watchdog.
   bool SetCommand(const core::Vec2& velocity, double t_s) {
     if (!velocity.allFinite()) return false;
-    command_ = velocity;
-    const double speed = velocity.norm();
-    if (options_.max_speed > 0 && speed > options_.max_speed) {
-      command_ *= options_.max_speed / speed;
-    }
+    command_ = core::ApplySpeedLimit(velocity, options_.max_speed > 0
+                                                   ? std::optional<double>(options_.max_speed)
+                                                   : std::nullopt);
     commanded_at_s_ = t_s;
     has_command_ = true;
     return true;

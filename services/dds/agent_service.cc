@@ -473,10 +473,6 @@ class Agent {
     if (!resume_) resume_ = FromWire(wire, robot_);
   }
 
-  /// Real time: t = 0 on this process's steady clock. At the start of the run, when START
-  /// arrived (no clock synchronisation between hosts assumed). Rejoining, when the coordinator
-  /// issued START, by its stamp: the wall clocks of the coordinator's and this host must then
-  /// agree (NTP), or the scenario time of this robot is offset by their difference.
   /// Real time: t = 0 at START's stamp (the coordinator's wall clock when it issued START), for
   /// every agent alike, not at this agent's receipt of it: under message loss START reached one
   /// agent seconds after another, and their scenario clocks then disagreed by that much (seen
@@ -587,11 +583,7 @@ class Agent {
 }  // namespace
 
 int RunAgent(const AgentOptions& options) {
-  if (!dds::IsValidRobotId(options.robot_id)) {
-    Log("error: --id " + options.robot_id +
-        ": must be 1..64 characters [A-Za-z][A-Za-z0-9_]* (a robot id of the scenario)");
-    return 2;
-  }
+  if (!CheckRobotIdOption(options.robot_id)) return 2;
   InstallStopSignals();
   auto participant = MakeParticipant(options.dds, dds::AgentParticipantName(options.robot_id));
   Inbox inbox;

@@ -9,11 +9,6 @@
 
 namespace mocam::services {
 
-namespace {
-/// The only frame a pose may be in: the scenario's world frame (idl/mocam.idl).
-constexpr const char* kWorldFrame = "world";
-}  // namespace
-
 DriverPlant::DriverPlant(std::shared_ptr<dds::Participant> participant, const std::string& robot_id,
                          const runtime::Vec2& initial_position, double time_scale,
                          std::chrono::milliseconds pose_timeout)
@@ -47,8 +42,8 @@ void DriverPlant::OnPose(const geometry_msgs::msg::PoseStamped& pose) {
   std::string why;
   if (!std::isfinite(x) || !std::isfinite(y)) {
     why = "a position that is not finite";
-  } else if (pose.header().frame_id() != kWorldFrame) {
-    why = "frame '" + pose.header().frame_id() + "', not '" + kWorldFrame + "'";
+  } else if (pose.header().frame_id() != dds::kPoseFrameId) {
+    why = "frame '" + pose.header().frame_id() + "', not '" + dds::kPoseFrameId + "'";
   }
   std::lock_guard<std::mutex> lock(mutex_);
   if (!why.empty()) {

@@ -18,9 +18,6 @@ using std::chrono::milliseconds;
 
 std::size_t U(int i) { return static_cast<std::size_t>(i); }
 
-/// The frame every mocam pose is in (idl/mocam.idl).
-constexpr const char* kWorldFrame = "world";
-
 /// Where the robot starts without --x/--y: its latest state on its state topic if its agent has
 /// published one (the run is under way: a restarted driver), else its scenario position.
 core::Vec2 StartPosition(const std::shared_ptr<dds::Participant>& participant,
@@ -72,11 +69,7 @@ std::string Position(const core::Vec2& p) {
 }  // namespace
 
 int RunDriver(const DriverOptions& options) {
-  if (!dds::IsValidRobotId(options.robot_id)) {
-    Log("error: --id " + options.robot_id +
-        ": must be 1..64 characters [A-Za-z][A-Za-z0-9_]* (a robot id of the scenario)");
-    return 2;
-  }
+  if (!CheckRobotIdOption(options.robot_id)) return 2;
   if (options.x.has_value() != options.y.has_value()) {
     Log("error: --x and --y go together (the start position, m, world); give both or neither");
     return 2;
@@ -199,7 +192,7 @@ int RunDriver(const DriverOptions& options) {
     const std::int64_t stamp = NowUnixNs();
     pose.header().stamp().sec(static_cast<std::int32_t>(stamp / 1000000000));
     pose.header().stamp().nanosec(static_cast<std::uint32_t>(stamp % 1000000000));
-    pose.header().frame_id(kWorldFrame);
+    pose.header().frame_id(dds::kPoseFrameId);
     pose.pose().orientation().w(1.0);  // identity: a point mass has no heading
     if (pose_writer.Write(pose)) {
       ++published;

@@ -208,6 +208,13 @@ void Inbox::WaitAndDrain(std::chrono::steady_clock::time_point deadline,
   }
 }
 
+bool CheckRobotIdOption(const std::string& id) {
+  if (dds::IsValidRobotId(id)) return true;
+  Log("error: --id " + id +
+      ": must be 1..64 characters [A-Za-z][A-Za-z0-9_]* (a robot id of the scenario)");
+  return false;
+}
+
 std::string AdmissionReport(std::uint64_t accepted, const dds::RejectCounts& rejected,
                             const std::string& what) {
   std::string out = "admitted " + std::to_string(accepted) + " " + what + " samples";

@@ -51,6 +51,10 @@ std::shared_ptr<dds::Participant> MakeParticipant(const DdsCliOptions& options,
 std::string AdmissionReport(std::uint64_t accepted, const dds::RejectCounts& rejected,
                             const std::string& what);
 
+/// Whether `id` (the value of --id) can be a robot id (dds::IsValidRobotId); logs the error
+/// if not.
+bool CheckRobotIdOption(const std::string& id);
+
 /// Wall clock, ns since the Unix epoch (the stamps of every mocam message).
 std::int64_t NowUnixNs();
 
