@@ -1,5 +1,7 @@
 #include "common/runtime/lockstep_agent.h"
 
+#include <set>
+
 #include "common/core/kinematics.h"
 #include "common/core/simulator.h"
 
@@ -15,6 +17,17 @@ const double kWeightB[4] = {1.0 / 6.0, 1.0 / 3.0, 1.0 / 3.0, 1.0 / 6.0};
 
 }  // namespace
 
+std::vector<int> LockstepPeers(const core::LyapunovFunction& L, int robot) {
+  std::set<int> peers(L.RequiredRobots(robot).begin(), L.RequiredRobots(robot).end());
+  const core::StateLayout layout(L.scenario());
+  if (layout.is_shadower(robot)) {
+    const int chased = L.scenario().shadowers[U(robot - layout.num_shadowees())].chases;
+    peers.insert(L.RequiredRobots(chased).begin(), L.RequiredRobots(chased).end());
+  }
+  peers.erase(robot);
+  return {peers.begin(), peers.end()};
+}
+
 LockstepAgent::LockstepAgent(const core::LyapunovFunction& L, int robot)
     : L_(L),
       layout_(L.scenario()),
@@ -24,9 +37,7 @@ LockstepAgent::LockstepAgent(const core::LyapunovFunction& L, int robot)
       chased_robot_(is_shadower_ ? L.scenario().shadowers[U(shadower_index_)].chases : -1),
       ws_(L.num_robots()),
       x_(layout_.size(), 0.0) {
-  for (int i : L.RequiredRobots(robot)) {
-    if (i != robot) peers_.push_back(i);
-  }
+  peers_ = LockstepPeers(L, robot);
   num_steps_ = core::FixedStepCount(L.scenario().integration);
 }
 
@@ -52,7 +63,6 @@ RobotSample LockstepAgent::Resume(const RobotSample& committed) {
   stage_ = 0;
   x_n_ = is_shadower_ ? Vec2(committed.r, committed.theta) : committed.position;
   stage_point_ = x_n_;
-  pending_input_.reset();
   finished_ = step_ >= num_steps_;
   const std::uint64_t key = 4 * step_;
   for (auto& [robot, samples] : inbox_) samples.erase(samples.begin(), samples.lower_bound(key));
@@ -111,62 +121,62 @@ std::optional<RobotSample> LockstepAgent::TryAdvance() {
   if (finished_ || outside_domain_) return std::nullopt;
   const std::uint64_t key = 4 * step_ + static_cast<std::uint64_t>(stage_);
 
-  // 1. The own input at X^{n,s}, from the stage points of every robot needed.
-  if (!pending_input_) {
-    for (int peer : peers_) {
-      const RobotSample* s = Find(peer, key);
-      if (s == nullptr) {
-        waiting_for_ = peer;
-        return std::nullopt;
-      }
-      if (layout_.is_shadower(peer)) {
-        const int j = peer - layout_.num_shadowees();
-        x_[layout_.r(j)] = s->r;
-        x_[layout_.theta(j)] = s->theta;
-      } else {
-        x_[layout_.p(peer)] = s->position.x();
-        x_[layout_.p(peer) + 1] = s->position.y();
-      }
-    }
-    if (is_shadower_) {
-      x_[layout_.r(shadower_index_)] = stage_point_.x();
-      x_[layout_.theta(shadower_index_)] = stage_point_.y();
-    } else {
-      x_[layout_.p(robot_)] = stage_point_.x();
-      x_[layout_.p(robot_) + 1] = stage_point_.y();
-    }
-    core::ControlInput input;
-    if (!core::ShareInput(L_, robot_, x_, &ws_, &input)) {
-      outside_domain_ = true;
+  // 1. The stage points X^{n,s} of every robot needed, and the own one.
+  for (int peer : peers_) {
+    const RobotSample* s = Find(peer, key);
+    if (s == nullptr) {
+      waiting_for_ = peer;
       return std::nullopt;
     }
-    pending_input_ = input.u;
+    if (layout_.is_shadower(peer)) {
+      const int j = peer - layout_.num_shadowees();
+      x_[layout_.r(j)] = s->r;
+      x_[layout_.theta(j)] = s->theta;
+    } else {
+      x_[layout_.p(peer)] = s->position.x();
+      x_[layout_.p(peer) + 1] = s->position.y();
+    }
+  }
+  if (is_shadower_) {
+    x_[layout_.r(shadower_index_)] = stage_point_.x();
+    x_[layout_.theta(shadower_index_)] = stage_point_.y();
+  } else {
+    x_[layout_.p(robot_)] = stage_point_.x();
+    x_[layout_.p(robot_) + 1] = stage_point_.y();
   }
 
-  // 2. The own rate k_s of (1).
+  // 2. The own input u^{n,s} of (6) and the own rate k_s of (1).
+  core::ControlInput input;
+  if (!core::ShareInput(L_, robot_, x_, &ws_, &input)) {
+    outside_domain_ = true;
+    return std::nullopt;
+  }
   Vec2 rate;
   Vec2 velocity;
   if (is_shadower_) {
-    // θ̇_j needs u_σ(j) at this stage point: it comes with the shadowee's next sample.
-    const RobotSample* next = Find(chased_robot_, key + 1);
-    const RobotSample* here = Find(chased_robot_, key);
-    if (next == nullptr || here == nullptr) {
-      waiting_for_ = chased_robot_;
+    // θ̇_j of (1) needs u_σ(j) at this stage point. The shadower evaluates it itself, with
+    // ShareInput for σ(j) on the stage points of the robots σ(j)'s share reads (its peers hold
+    // them: LockstepPeers): the same function of the same numbers as in σ(j)'s own agent, so
+    // the same value, and a stage needs one message from each robot instead of a round trip
+    // (waiting for the shadowee's next sample, which carries u_σ(j), made each stage wait for
+    // the shadowee's computation and then the shadower's; docs/PERFORMANCE.md).
+    core::ControlInput chased;
+    if (!core::ShareInput(L_, chased_robot_, x_, &ws_, &chased)) {
+      outside_domain_ = true;
       return std::nullopt;
     }
     const core::Shadower& me = L_.scenario().shadowers[U(shadower_index_)];
-    rate = core::ShadowerRates(me, stage_point_.y(), *pending_input_, here->position, next->input);
+    const Vec2 p_chased(x_[layout_.p(chased_robot_)], x_[layout_.p(chased_robot_) + 1]);
+    rate = core::ShadowerRates(me, stage_point_.y(), input.u, p_chased, chased.u);
     // q̇ = ṙ e(θ) + r θ̇ e⊥(θ)
     velocity = rate.x() * core::UnitVector(stage_point_.y()) +
                stage_point_.x() * rate.y() * core::UnitNormal(stage_point_.y());
   } else {
-    rate = *pending_input_;  // (1): ṗ = u
+    rate = input.u;  // (1): ṗ = u
     velocity = rate;
   }
   waiting_for_ = -1;
   k_[stage_] = rate;
-  const Vec2 input = *pending_input_;
-  pending_input_.reset();
 
   // 3. The next stage point, or x_{n+1} (Boost.Odeint's runge_kutta4 arithmetic).
   const double h = StepTime(step_ + 1) - StepTime(step_);
@@ -181,10 +191,10 @@ std::optional<RobotSample> LockstepAgent::TryAdvance() {
     stage_ = 0;
     finished_ = step_ >= num_steps_;
   }
-  // A shadower still reads its shadowee's sample of the new current key; older ones can go.
+  // Samples of earlier stages are no longer needed.
   const std::uint64_t now = 4 * step_ + static_cast<std::uint64_t>(stage_);
   for (auto& [robot, samples] : inbox_) samples.erase(samples.begin(), samples.lower_bound(now));
-  last_ = MakeSample(input);
+  last_ = MakeSample(input.u);
   last_.velocity = velocity;
   recent_.push_back(last_);
   if (recent_.size() > 4) recent_.pop_front();

@@ -9,12 +9,14 @@
 /// Protocol, per step n and stage s = 0..3 (stage points X^{n,0} = x_n, X^{n,1} = x_n + h/2 k0,
 /// X^{n,2} = x_n + h/2 k1, X^{n,3} = x_n + h k2; x_{n+1} = x_n + h (k0 + 2k1 + 2k2 + k3) / 6):
 ///  1. every robot publishes its stage point X^{n,s} (with its input at the previous stage point);
-///  2. with X^{n,s} of every robot it needs, a robot computes its input u^{n,s} (ShareInput);
-///     a shadowee's rate is k^s = u^{n,s}; a shadower's rate (ṙ, θ̇) of (1) also needs its
-///     shadowee's u^{n,s}, which arrives with the shadowee's next sample;
+///  2. with X^{n,s} of every robot it needs (LockstepPeers), a robot computes its input u^{n,s}
+///     (ShareInput) and its rate: a shadowee's is k^s = u^{n,s}; a shadower's (ṙ, θ̇) of (1)
+///     also needs its shadowee's u^{n,s}, which the shadower evaluates itself (ShareInput for
+///     its shadowee, on the stage points of the robots that share reads);
 ///  3. it forms its next stage point (or x_{n+1}) and publishes it, with u^{n,s} attached.
-/// Every sample depends only on samples of the same or the previous stage, so the exchange
-/// cannot deadlock; a shadower trails its shadowee by one message per stage.
+/// Every sample depends only on samples of the previous stage, so the exchange cannot deadlock,
+/// and all robots compute a stage at the same time: a stage costs one message from each robot
+/// to those that need it, not a round trip.
 
 #include <deque>
 #include <map>
@@ -26,6 +28,11 @@
 #include "common/runtime/robot_sample.h"
 
 namespace mocam::runtime {
+
+/// The robots whose stage points the lock-step agent of `robot` needs: L.RequiredRobots(robot)
+/// and, for a shadower, L.RequiredRobots of its shadowee (whose input it evaluates), without
+/// `robot` itself; ascending.
+std::vector<int> LockstepPeers(const core::LyapunovFunction& L, int robot);
 
 class LockstepAgent {
  public:
@@ -91,7 +98,6 @@ class LockstepAgent {
   Vec2 x_n_{0, 0};  ///< own committed state: p (shadowee) or (r, θ) (shadower)
   Vec2 stage_point_{0, 0};
   Vec2 k_[4];                          ///< own stage rates
-  std::optional<Vec2> pending_input_;  ///< shadower: own u at the current stage, awaiting u_σ
   RobotSample last_;
   std::deque<RobotSample> recent_;
   bool finished_ = false;

@@ -45,8 +45,12 @@ class Agent {
         stage_filter_(scenario_, {run_.run.run_id, run_.run.stale_timeout, {}}),
         window_(lockstep_ && run_.run.recorded),
         recorder_name_(dds::ParticipantName({dds::ProcessRole::kRecorder, "", ""})) {
-    for (int i : L_.RequiredRobots(robot)) {
-      if (i != robot) peers_.push_back(i);
+    if (lockstep_) {
+      peers_ = runtime::LockstepPeers(L_, robot);  // a shadower also reads what its shadowee's input needs
+    } else {
+      for (int i : L_.RequiredRobots(robot)) {
+        if (i != robot) peers_.push_back(i);
+      }
     }
     // Samples are handled on the Fast DDS thread that received them (OnArrival): a lock-step
     // agent computes and publishes its next stage there, without waking its own thread.

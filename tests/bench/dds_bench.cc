@@ -92,6 +92,7 @@
 #include "common/dds/qos.h"
 #include "common/dds/run_settings.h"
 #include "common/dds/topics.h"
+#include "common/runtime/lockstep_agent.h"
 #include "common/runtime/plant.h"
 #include "common/runtime/realtime_agent.h"
 #include "idl/mocamPubSubTypes.h"
@@ -124,6 +125,14 @@ std::int64_t NowNs() {
 }
 
 std::size_t U(int i) { return static_cast<std::size_t>(i); }
+
+// When the Reader took the sample of a StateArrival (SampleMeta::received), as NowNs.
+std::int64_t TakenNs(const services::InboxEvent& e) {
+  const auto* a = std::get_if<services::StateArrival>(&e);
+  if (a == nullptr) return 0;
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(a->meta.received.time_since_epoch())
+      .count();
+}
 
 // --- configuration ---------------------------------------------------------------------------
 
@@ -246,6 +255,7 @@ struct ChildResult {
   std::vector<std::int64_t> t0;  // ping: start of publication of sample i
   std::vector<std::int64_t> t1;  // echo: sample i taken (bare) / velocity computed (mocam)
   std::vector<std::int64_t> t2;  // ping: answer to sample i taken / admitted
+  std::vector<std::int64_t> tk;  // echo, mocam and inbox paths: sample i taken (Reader::TakeOne)
   std::uint64_t rejected = 0;
   double cpu_s = 0;  // CPU time (all threads) from matched to the last sample
   std::vector<std::string> bad_sockets;
@@ -263,6 +273,7 @@ void WriteChildResult(const std::string& path, const ChildResult& r) {
   j["t0"] = r.t0;
   j["t1"] = r.t1;
   j["t2"] = r.t2;
+  j["tk"] = r.tk;
   j["rejected"] = r.rejected;
   j["cpu_s"] = r.cpu_s;
   j["bad_sockets"] = r.bad_sockets;
@@ -528,6 +539,7 @@ int RunMocamChild(const ChildOptions& o, const core::Scenario& scenario, ChildRe
     services::StateSink arrivals = to_inbox;
     if (in_callback) {
       result->t1.assign(U(n + 1), 0);
+      result->tk.assign(U(n + 1), 0);
       arrivals = [&](services::InboxEvent e) {
         std::lock_guard<std::mutex> lock(callback_mutex);
         const std::uint64_t seq = handle(e);
@@ -535,7 +547,10 @@ int RunMocamChild(const ChildOptions& o, const core::Scenario& scenario, ChildRe
         t_s += kStepS;
         now = Clock::now();
         const runtime::RealtimeAgent::Tick tick = agent.Step(lookup, t_s, kStepS);
-        if (seq <= static_cast<std::uint64_t>(n)) result->t1[seq] = NowNs();
+        if (seq <= static_cast<std::uint64_t>(n)) {
+          result->t1[seq] = NowNs();
+          result->tk[seq] = TakenNs(e);
+        }
         publish(tick);
         if (++callback_processed >= n) callback_cv.notify_one();
       };
@@ -588,6 +603,7 @@ int RunMocamChild(const ChildOptions& o, const core::Scenario& scenario, ChildRe
       }
     } else {
       result->t1.assign(U(n + 1), 0);
+      result->tk.assign(U(n + 1), 0);
       int processed = 0;
       const auto give_up = Clock::now() + std::chrono::seconds(30) + n * std::chrono::milliseconds(5);
       while (processed < n && status == 0) {
@@ -598,7 +614,10 @@ int RunMocamChild(const ChildOptions& o, const core::Scenario& scenario, ChildRe
           t_s += kStepS;
           now = Clock::now();
           const runtime::RealtimeAgent::Tick tick = agent.Step(lookup, t_s, kStepS);
-          if (seq <= static_cast<std::uint64_t>(n)) result->t1[seq] = NowNs();
+          if (seq <= static_cast<std::uint64_t>(n)) {
+            result->t1[seq] = NowNs();
+            result->tk[seq] = TakenNs(e);
+          }
           publish(tick);
           ++processed;
         }
@@ -722,6 +741,7 @@ struct Driver {
   struct PairResult {
     bool ok = false;
     std::vector<double> oneway_us, rtt_us;
+    std::vector<double> code_us;  // mocam, inbox: at B, from taking sample i to its velocity
     std::uint64_t lo_packets = 0;
     std::uint64_t rejected = 0;
     double seconds = 0;
@@ -767,6 +787,7 @@ struct Driver {
       const auto t0 = ja["t0"].get<std::vector<std::int64_t>>();
       const auto t2 = ja["t2"].get<std::vector<std::int64_t>>();
       const auto t1 = jb["t1"].get<std::vector<std::int64_t>>();
+      const auto tk = jb["tk"].get<std::vector<std::int64_t>>();
       r.rejected = ja["rejected"].get<std::uint64_t>() + jb["rejected"].get<std::uint64_t>();
       r.cpu_us_per_exchange =
           (ja["cpu_s"].get<double>() + jb["cpu_s"].get<double>()) * 1e6 / count;
@@ -775,6 +796,7 @@ struct Driver {
         if (t0[k] == 0 || t1[k] == 0 || t2[k] == 0) continue;
         r.oneway_us.push_back(static_cast<double>(t1[k] - t0[k]) / 1e3);
         r.rtt_us.push_back(static_cast<double>(t2[k] - t0[k]) / 1e3);
+        if (k < tk.size() && tk[k] != 0) r.code_us.push_back(static_cast<double>(t1[k] - tk[k]) / 1e3);
       }
       r.ok = !r.oneway_us.empty();
     } catch (const std::exception& e) {
@@ -848,7 +870,8 @@ int RunLatency(const LatencyOptions& o) {
   const std::uint64_t eth0 = ReadCounter("eth0", "tx_packets");
   const auto start = Clock::now();
   struct Acc {
-    std::vector<double> oneway, rtt;
+    std::vector<double> oneway, rtt, code;
+    std::map<int, double> round_p50;  // one-way p50 of each round's run
     std::uint64_t lo_packets = 0, exchanges = 0, rejected = 0;
     int runs = 0, failed = 0;
     double cpu_us_per_exchange_sum = 0;
@@ -877,6 +900,8 @@ int RunLatency(const LatencyOptions& o) {
                     << Fixed(Summarize(r.oneway_us).p50, 1) << " us\n";
           a.oneway.insert(a.oneway.end(), r.oneway_us.begin(), r.oneway_us.end());
           a.rtt.insert(a.rtt.end(), r.rtt_us.begin(), r.rtt_us.end());
+          a.code.insert(a.code.end(), r.code_us.begin(), r.code_us.end());
+          a.round_p50[round] = Summarize(r.oneway_us).p50;
           a.lo_packets += r.lo_packets;
           a.exchanges += static_cast<std::uint64_t>(per_round + o.warmup);
           a.rejected += r.rejected;
@@ -943,6 +968,29 @@ int RunLatency(const LatencyOptions& o) {
       }
       const Acc& moc = acc[t + "/" + q + "/mocam"];
       const Acc& hand = acc[t + "/" + q + "/handoff"];
+      // Paired by round: the runs of one round follow each other within seconds, so the ratio
+      // of their p50s is less exposed to the machine's drift than the pooled figures above.
+      for (const std::string path : {"mocam", "inbox"}) {
+        std::vector<double> ratios;
+        for (const auto& [round, p50] : acc[t + "/" + q + "/" + path].round_p50) {
+          const auto b = bare.round_p50.find(round);
+          if (b != bare.round_p50.end() && b->second > 0) ratios.push_back(p50 / b->second);
+        }
+        if (ratios.empty()) continue;
+        std::sort(ratios.begin(), ratios.end());
+        const std::size_t m = ratios.size() / 2;
+        const double median = ratios.size() % 2 ? ratios[m] : 0.5 * (ratios[m - 1] + ratios[m]);
+        const auto met = std::count_if(ratios.begin(), ratios.end(), [](double r) { return r <= 1.10; });
+        const Percentiles code = Summarize(acc[t + "/" + q + "/" + path].code);
+        std::printf("%-4s %-9s %s one-way p50 / bare p50, paired by round: median %.2f, %.2f .. %.2f,"
+                    " <= 1.10 in %lld of %zu rounds; at B, sample taken -> velocity: p50 %.2f us"
+                    " p99 %.2f us\n",
+                    t.c_str(), q.c_str(), path.c_str(), median, ratios.front(),
+                    ratios.back(), static_cast<long long>(met), ratios.size(), code.p50, code.p99);
+        json pr{{"transport", t}, {"qos", q}, {"path", path}, {"ratios", ratios},
+                {"median", median}, {"code_at_b", ToJson(code)}};
+        out["paired"].push_back(pr);
+      }
       const auto cpu = [](const Acc& a) { return a.runs ? a.cpu_us_per_exchange_sum / a.runs : 0.0; };
       std::printf("%-4s %-9s CPU per exchange (both processes, all threads): bare %.1f us, handoff "
                   "%.1f us, mocam %.1f us\n",
@@ -1011,7 +1059,7 @@ void SampleChildren(pid_t parent, std::map<pid_t, std::pair<std::string, double>
 int RunThroughput(const ThroughputOptions& o) {
   Driver d = MakeDriver(o.scenario);
   const std::uint64_t eth0 = ReadCounter("eth0", "tx_packets");
-  std::vector<double> bare_rtt, mocam_rtt;
+  std::vector<double> bare_rtt, mocam_rtt, bare_oneway;
   double bare_cpu = 0, mocam_cpu = 0;
   int bare_runs = 0, mocam_runs = 0;
   const auto pings = [&](const char* when) {
@@ -1025,6 +1073,7 @@ int RunThroughput(const ThroughputOptions& o) {
       if (!r.ok) continue;
       auto& v = path == "bare" ? bare_rtt : mocam_rtt;
       v.insert(v.end(), r.rtt_us.begin(), r.rtt_us.end());
+      if (path == "bare") bare_oneway.insert(bare_oneway.end(), r.oneway_us.begin(), r.oneway_us.end());
       (path == "bare" ? bare_cpu : mocam_cpu) += r.cpu_us_per_exchange;
       ++(path == "bare" ? bare_runs : mocam_runs);
     }
@@ -1134,6 +1183,11 @@ int RunThroughput(const ThroughputOptions& o) {
   // The bounds. Latency (the issue's): a stage of a coupled team is one round trip (robot i's
   // stage point out, its peer's, computed from it, back), so a step takes >= 4 bare round trips.
   const double latency_bound = pb.p50 > 0 ? 1e6 / (4.0 * pb.p50) : 0.0;
+  // The protocol's own: since every robot computes a stage at the same time (a shadower
+  // evaluates its shadowee's input itself, runtime::LockstepAgent), a stage is one message from
+  // each robot, so a step takes >= 4 bare one-way latencies.
+  const Percentiles pw = Summarize(bare_oneway);
+  const double one_way_bound = pw.p50 > 0 ? 1e6 / (4.0 * pw.p50) : 0.0;
   // CPU: every stage sample is delivered to every robot that needs it, and each committed state
   // (one sample in four: the state topic; stage points go on the stage topic) to the recorder
   // and the coordinator; on `cores` cores a stage takes >= deliveries x (bare CPU per delivery)
@@ -1141,7 +1195,7 @@ int RunThroughput(const ThroughputOptions& o) {
   const core::LyapunovFunction L(scenario);
   double deliveries = 0;
   for (int j = 0; j < robots; ++j) {
-    for (int i : L.RequiredRobots(j)) deliveries += i != j ? 1 : 0;
+    deliveries += static_cast<double>(runtime::LockstepPeers(L, j).size());
   }
   deliveries += 2.0 * robots / 4.0;
   const double cores = static_cast<double>(sysconf(_SC_NPROCESSORS_ONLN));
@@ -1187,6 +1241,8 @@ int RunThroughput(const ThroughputOptions& o) {
   std::printf("  latency bound 1/(4 x bare rtt p50) = %.1f steps/s: measured %.1f%% (target >= 70%%)"
               " -> %s\n",
               latency_bound, 100 * share_latency, share_latency >= 0.7 ? "met" : "NOT met");
+  std::printf("  one-way bound 1/(4 x bare one-way p50 %.1f us) = %.1f steps/s: measured %.1f%%\n",
+              pw.p50, one_way_bound, one_way_bound > 0 ? 100 * steps_per_s / one_way_bound : 0.0);
   std::printf("  CPU bound %g cores / (4 x %g deliveries per stage x %.1f us bare CPU per delivery)"
               " = %.1f steps/s\n",
               cores, deliveries, bare_cpu_per_delivery_us, cpu_bound);
@@ -1219,6 +1275,8 @@ int RunThroughput(const ThroughputOptions& o) {
            {"mocam_rtt", ToJson(pm)},
            {"latency_bound_steps_per_s", latency_bound},
            {"share_of_latency_bound", share_latency},
+           {"bare_oneway", ToJson(pw)},
+           {"one_way_bound_steps_per_s", one_way_bound},
            {"target_met", share_latency >= 0.7},
            {"deliveries_per_stage", deliveries},
            {"bare_cpu_us_per_delivery", bare_cpu_per_delivery_us},

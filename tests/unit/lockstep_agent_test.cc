@@ -6,9 +6,11 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <deque>
 #include <memory>
+#include <vector>
 
 #include "common/core/simulator.h"
 #include "common/runtime/step_assembler.h"
@@ -120,6 +122,63 @@ TEST(LockstepAgentTest, ShorterLastStepMatches) {
   Scenario s = testing::PaperScenario1();
   s.integration.step_s = 0.03;  // 1.0 / 0.03 is not an integer: the last step is shorter
   EXPECT_LE(MaxDeviation(s, 1.0), kTolerance);
+}
+
+// Two hunters on one prey without robot avoidance (η = 0): a hunter's own share reads only the
+// prey, but the prey's input, which the hunter evaluates for θ̇ of (1), reads both hunters, so
+// each hunter also needs the other (LockstepPeers ⊋ RequiredRobots).
+Scenario TwoHuntersOnePreyNoAvoidance() {
+  Scenario s = testing::PaperScenario1();
+  core::Shadower other = s.shadowers[0];
+  other.id = "other";
+  other.focal_point = {5.0, 40.0};
+  other.initial_r = 5.0;
+  other.initial_theta = std::atan2(25.0 - 40.0, 0.0 - 5.0);
+  s.shadowers.push_back(other);
+  s.eta = 0.0;
+  return s;
+}
+
+TEST(LockstepAgentTest, ShadowerAlsoReadsWhatItsShadoweeNeeds) {
+  const Scenario s = TwoHuntersOnePreyNoAvoidance();
+  const core::LyapunovFunction L(s);
+  // Robots: 0 prey, 1 hunter, 2 other.
+  ASSERT_EQ(L.RequiredRobots(1), (std::vector<int>{0, 1}));
+  ASSERT_EQ(L.RequiredRobots(0), (std::vector<int>{0, 1, 2}));
+  EXPECT_EQ(LockstepPeers(L, 0), (std::vector<int>{1, 2}));
+  EXPECT_EQ(LockstepPeers(L, 1), (std::vector<int>{0, 2}));
+  EXPECT_EQ(LockstepPeers(L, 2), (std::vector<int>{0, 1}));
+  EXPECT_EQ(LockstepAgent(L, 1).peers(), LockstepPeers(L, 1));
+  // The paper's pair: nothing beyond the shadower's own share.
+  const core::LyapunovFunction L1(testing::PaperScenario1());
+  EXPECT_EQ(LockstepPeers(L1, 1), (std::vector<int>{0}));
+  EXPECT_EQ(LockstepPeers(L1, 0), (std::vector<int>{1}));
+}
+
+TEST(LockstepAgentTest, TwoShadowersWithoutAvoidanceEqualCentralRk4) {
+  EXPECT_LE(MaxDeviation(TwoHuntersOnePreyNoAvoidance(), 10.0), kTolerance);
+}
+
+// A stage needs only the peers' samples of that stage: both robots of the paper's pair compute
+// stage 0 from each other's x_0, at the same time (a shadower does not wait for its shadowee's
+// next sample), so each stage costs one message per robot, not a round trip.
+TEST(LockstepAgentTest, EveryRobotAdvancesOnThePeersSamplesOfTheSameStage) {
+  const Scenario s = testing::PaperScenario1();
+  const core::LyapunovFunction L(s);
+  LockstepAgent prey(L, 0);
+  LockstepAgent hunter(L, 1);
+  const RobotSample prey0 = prey.Start();
+  const RobotSample hunter0 = hunter.Start();
+  ASSERT_TRUE(hunter.Receive(prey0));
+  const auto hunter1 = hunter.TryAdvance();
+  ASSERT_TRUE(hunter1.has_value()) << "waiting for " << hunter.waiting_for();
+  EXPECT_EQ(hunter1->stage, 1);
+  ASSERT_TRUE(prey.Receive(hunter0));
+  const auto prey1 = prey.TryAdvance();
+  ASSERT_TRUE(prey1.has_value());
+  EXPECT_EQ(prey1->stage, 1);
+  EXPECT_FALSE(hunter.TryAdvance().has_value());  // stage 1 needs the prey's stage-1 sample
+  EXPECT_EQ(hunter.waiting_for(), 0);
 }
 
 TEST(LockstepAgentTest, WaitsForMissingPeer) {
