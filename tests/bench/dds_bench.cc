@@ -12,7 +12,12 @@
 // Paths of the latency benchmark: bare (B echoes in the listener), mocam (below), handoff
 // (bare, but B echoes from its own thread: the hand-off alone) and inbox (mocam's code, but B
 // hands each sample to its own thread through services::Inbox, as agents did before they
-// handled samples in the reader's callback). docs/PERFORMANCE.md has the figures.
+// handled samples in the reader's callback), and alternate (bare and mocam in the same two
+// processes, bare on --domain and mocam on --domain + 1, robot A's two pings taking turns sample
+// by sample: both paths see the same processes, cores and load). Per round the p50 ratios are
+// also paired (each path against the bare ping-pong of the same round, or of the same processes),
+// and for mocam and inbox robot B's own time from taking a sample to its velocity is reported.
+// docs/PERFORMANCE.md has the figures.
 //
 // Every ping-pong runs as two processes (this binary re-executed with `child`), as robots do.
 // Robot A (the scenario's first shadowee) publishes a state; robot B (its shadower) takes it,
@@ -330,6 +335,33 @@ bool WaitUntil(const std::function<bool()>& done, std::chrono::milliseconds time
   return true;
 }
 
+// The `alternate` path: the bare and the mocam ping-pong run in the same two processes (on
+// different domains, each on its own thread), and robot A's two pings take turns sample by
+// sample, so the two paths see the same processes, cores and moments of the machine's load.
+// Baton: whose turn it is to publish (0 bare, 1 mocam); only in an alternate ping process.
+class Baton {
+ public:
+  bool Take(int me) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    // The other ping may still be matching (up to 30 s) or waiting for its answer.
+    return cv_.wait_for(lock, std::chrono::seconds(30) + kAnswerTimeout,
+                        [&] { return turn_ == me; });
+  }
+  void Pass(int me) {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      turn_ = 1 - me;
+    }
+    cv_.notify_all();
+  }
+
+ private:
+  std::mutex mutex_;
+  std::condition_variable cv_;
+  int turn_ = 0;
+};
+Baton* g_baton = nullptr;
+
 int RunBareChild(const ChildOptions& o, const core::Scenario& scenario, ChildResult* result) {
   const bool ping = o.role == "ping";
   const fdds::DomainParticipantQos pqos =
@@ -420,6 +452,11 @@ int RunBareChild(const ChildOptions& o, const core::Scenario& scenario, ChildRes
   } else if (ping) {
     msg::RobotState m = BarePayload(scenario);
     for (int i = 1; i <= n && status == 0; ++i) {
+      if (g_baton != nullptr && !g_baton->Take(0)) {
+        std::cerr << "bare ping: the mocam ping did not pass the turn (sample " << i << ")\n";
+        status = 3;
+        break;
+      }
       m.sequence_number(static_cast<std::uint64_t>(i));
       m.t(kStepS * i);
       result->t0[U(i)] = NowNs();
@@ -430,6 +467,8 @@ int RunBareChild(const ChildOptions& o, const core::Scenario& scenario, ChildRes
         std::cerr << "bare ping: no answer to sample " << i << "\n";
         status = 3;
       }
+      lock.unlock();
+      if (g_baton != nullptr) g_baton->Pass(0);
     }
   } else if (handoff) {
     const auto end = Clock::now() + std::chrono::seconds(30) + n * std::chrono::milliseconds(5);
@@ -570,6 +609,11 @@ int RunMocamChild(const ChildOptions& o, const core::Scenario& scenario, ChildRe
       result->t0.assign(U(n + 1), 0);
       result->t2.assign(U(n + 1), 0);
       for (int i = 1; i <= n && status == 0; ++i) {
+        if (g_baton != nullptr && !g_baton->Take(1)) {
+          std::cerr << "mocam ping: the bare ping did not pass the turn (sample " << i << ")\n";
+          status = 3;
+          break;
+        }
         t_s += kStepS;
         now = Clock::now();
         const runtime::RealtimeAgent::Tick tick = agent.Step(lookup, t_s, kStepS);
@@ -592,6 +636,7 @@ int RunMocamChild(const ChildOptions& o, const core::Scenario& scenario, ChildRe
             status = 3;
           }
         }
+        if (g_baton != nullptr) g_baton->Pass(1);
       }
     } else if (in_callback) {
       std::unique_lock<std::mutex> lock(callback_mutex);
@@ -637,8 +682,32 @@ int RunMocamChild(const ChildOptions& o, const core::Scenario& scenario, ChildRe
   return status;
 }
 
+int RunOneChild(const ChildOptions& o);
+
+// Both ping-pongs of the alternate path in this process: bare on o.domain, mocam on o.domain + 1.
+int RunAlternateChild(const ChildOptions& o) {
+  ChildOptions bare = o, mocam = o;
+  bare.path = "bare";
+  bare.out = o.out + ".bare";
+  mocam.path = "mocam";
+  mocam.domain = o.domain + 1;
+  mocam.out = o.out + ".mocam";
+  Baton baton;
+  if (o.role == "ping") g_baton = &baton;
+  int bare_status = 3;
+  std::thread bare_thread([&] { bare_status = RunOneChild(bare); });
+  const int mocam_status = RunOneChild(mocam);
+  bare_thread.join();
+  g_baton = nullptr;
+  return std::max(bare_status, mocam_status);
+}
+
 int RunChild(const ChildOptions& o) {
   prctl(PR_SET_PDEATHSIG, SIGKILL);
+  return o.path == "alternate" ? RunAlternateChild(o) : RunOneChild(o);
+}
+
+int RunOneChild(const ChildOptions& o) {
   ChildResult result;
   int status = 3;
   try {
@@ -746,6 +815,8 @@ struct Driver {
     std::uint64_t rejected = 0;
     double seconds = 0;
     double cpu_us_per_exchange = 0;  // both processes, per ping + answer
+    /// Path `alternate`: the bare ping-pong of the same processes (this result is the mocam one).
+    std::shared_ptr<PairResult> alternate_bare;
   };
 
   // One ping-pong of `count` samples; the first `warmup` are dropped.
@@ -753,15 +824,17 @@ struct Driver {
                      const std::string& qos, int domain, int count, int warmup) {
     PairResult r;
     const std::string a_out = workdir + "/a.json", b_out = workdir + "/b.json";
-    std::remove(a_out.c_str());
-    std::remove(b_out.c_str());
+    for (const std::string suffix : {"", ".bare", ".mocam"}) {
+      std::remove((a_out + suffix).c_str());
+      std::remove((b_out + suffix).c_str());
+    }
     const auto args = [&](const std::string& role, const std::string& out) {
       std::vector<std::string> a = {self,      "child",   "--role",      role,
                                     "--path",  path,      "--transport", transport,
                                     "--qos",   qos,       "--domain",    std::to_string(domain),
                                     "--count", std::to_string(count),   "--out", out,
                                     "--scenario", scenario};
-      if ((path == "mocam" || path == "inbox") && transport == "udp") {
+      if ((path == "mocam" || path == "inbox" || path == "alternate") && transport == "udp") {
         a.push_back("--profiles-dir");
         a.push_back(udp_profiles_dir);
       }
@@ -780,6 +853,23 @@ struct Driver {
                 << " ping-pong failed (ping exit " << st[0] << ", echo exit " << st[1] << ")\n";
       return r;
     }
+    if (path == "alternate") {
+      r.alternate_bare = std::make_shared<PairResult>();
+      r.ok = Parse(a_out + ".bare", b_out + ".bare", count, warmup, r.alternate_bare.get()) &&
+             Parse(a_out + ".mocam", b_out + ".mocam", count, warmup, &r);
+      // The two ping-pongs share the processes: their CPU time is not separable.
+      r.cpu_us_per_exchange = r.alternate_bare->cpu_us_per_exchange = 0;
+      r.alternate_bare->seconds = r.seconds;
+      r.alternate_bare->lo_packets = r.lo_packets;
+      return r;
+    }
+    r.ok = Parse(a_out, b_out, count, warmup, &r);
+    return r;
+  }
+
+  // Reads one ping-pong's outputs (robot A's, robot B's) into `r`; false if unusable.
+  static bool Parse(const std::string& a_out, const std::string& b_out, int count, int warmup,
+                    PairResult* r) {
     try {
       json ja, jb;
       std::ifstream(a_out) >> ja;
@@ -788,21 +878,24 @@ struct Driver {
       const auto t2 = ja["t2"].get<std::vector<std::int64_t>>();
       const auto t1 = jb["t1"].get<std::vector<std::int64_t>>();
       const auto tk = jb["tk"].get<std::vector<std::int64_t>>();
-      r.rejected = ja["rejected"].get<std::uint64_t>() + jb["rejected"].get<std::uint64_t>();
-      r.cpu_us_per_exchange =
+      r->rejected = ja["rejected"].get<std::uint64_t>() + jb["rejected"].get<std::uint64_t>();
+      r->cpu_us_per_exchange =
           (ja["cpu_s"].get<double>() + jb["cpu_s"].get<double>()) * 1e6 / count;
       for (int i = warmup + 1; i <= count; ++i) {
         const std::size_t k = U(i);
+        if (k >= t0.size() || k >= t1.size() || k >= t2.size()) break;
         if (t0[k] == 0 || t1[k] == 0 || t2[k] == 0) continue;
-        r.oneway_us.push_back(static_cast<double>(t1[k] - t0[k]) / 1e3);
-        r.rtt_us.push_back(static_cast<double>(t2[k] - t0[k]) / 1e3);
-        if (k < tk.size() && tk[k] != 0) r.code_us.push_back(static_cast<double>(t1[k] - tk[k]) / 1e3);
+        r->oneway_us.push_back(static_cast<double>(t1[k] - t0[k]) / 1e3);
+        r->rtt_us.push_back(static_cast<double>(t2[k] - t0[k]) / 1e3);
+        if (k < tk.size() && tk[k] != 0) {
+          r->code_us.push_back(static_cast<double>(t1[k] - tk[k]) / 1e3);
+        }
       }
-      r.ok = !r.oneway_us.empty();
+      return !r->oneway_us.empty();
     } catch (const std::exception& e) {
       std::cerr << "dds_bench: bad child output: " << e.what() << "\n";
+      return false;
     }
-    return r;
   }
 
   void CleanShmIfKilled() {
@@ -839,7 +932,8 @@ Driver MakeDriver(const std::string& scenario) {
 }
 
 void RemoveWorkdir(const Driver& d) {
-  for (const std::string f : {"/a.json", "/b.json", "/udp-profile/local.xml"}) {
+  for (const std::string f : {"/a.json", "/b.json", "/a.json.bare", "/b.json.bare", "/a.json.mocam",
+                              "/b.json.mocam", "/udp-profile/local.xml"}) {
     std::remove((d.workdir + f).c_str());
   }
   rmdir(d.udp_profiles_dir.c_str());
@@ -863,6 +957,7 @@ struct LatencyOptions {
   std::vector<std::string> qos{"lockstep", "realtime"};
   std::string scenario = std::string(MOCAM_SOURCE_DIR) + "/deploy/scenarios/paper-scenario-1.yaml";
   std::string json_out;
+  bool alternate = true;  // also the alternate path (bare and mocam in the same processes)
 };
 
 int RunLatency(const LatencyOptions& o) {
@@ -878,35 +973,47 @@ int RunLatency(const LatencyOptions& o) {
   };
   std::map<std::string, Acc> acc;  // key transport/qos/path
   const std::vector<std::string> paths{"bare", "handoff", "mocam", "inbox"};
+  // Run as one more path of the rotation; its results are kept as "alternate-bare" and
+  // "alternate-mocam".
+  std::vector<std::string> runs = paths;
+  if (o.alternate) runs.push_back("alternate");
   const int per_round = (o.samples + o.rounds - 1) / o.rounds;
   for (int round = 0; round < o.rounds; ++round) {
     for (const std::string& t : o.transports) {
       for (const std::string& q : o.qos) {
         // Rotate the order of the paths from round to round: a drift of the machine's load
         // then falls on every path alike.
-        for (std::size_t k = 0; k < paths.size(); ++k) {
-          const std::string& path = paths[(k + U(round)) % paths.size()];
+        for (std::size_t k = 0; k < runs.size(); ++k) {
+          const std::string& path = runs[(k + U(round)) % runs.size()];
           std::cerr << "latency: round " << round + 1 << "/" << o.rounds << " " << t << " " << q
                     << " " << path << " ..." << std::flush;
           Driver::PairResult r = d.RunPair(path, t, q, o.domain, per_round + o.warmup, o.warmup);
           d.CleanShmIfKilled();
-          Acc& a = acc[t + "/" + q + "/" + path];
-          if (!r.ok) {
-            ++a.failed;
-            std::cerr << " FAILED\n";
-            continue;
+          std::vector<std::pair<std::string, const Driver::PairResult*>> parts{{path, &r}};
+          if (path == "alternate") {
+            parts = {{"alternate-mocam", &r}, {"alternate-bare", r.alternate_bare.get()}};
           }
-          std::cerr << " " << Fixed(r.seconds, 1) << " s, one-way p50 "
-                    << Fixed(Summarize(r.oneway_us).p50, 1) << " us\n";
-          a.oneway.insert(a.oneway.end(), r.oneway_us.begin(), r.oneway_us.end());
-          a.rtt.insert(a.rtt.end(), r.rtt_us.begin(), r.rtt_us.end());
-          a.code.insert(a.code.end(), r.code_us.begin(), r.code_us.end());
-          a.round_p50[round] = Summarize(r.oneway_us).p50;
-          a.lo_packets += r.lo_packets;
-          a.exchanges += static_cast<std::uint64_t>(per_round + o.warmup);
-          a.rejected += r.rejected;
-          a.cpu_us_per_exchange_sum += r.cpu_us_per_exchange;
-          ++a.runs;
+          if (!r.ok) std::cerr << " FAILED\n";
+          for (const auto& [key, part] : parts) {
+            Acc& a = acc[t + "/" + q + "/" + key];
+            if (!r.ok || part == nullptr) {
+              ++a.failed;
+              continue;
+            }
+            const double p50 = Summarize(part->oneway_us).p50;
+            std::cerr << " " << key << " " << Fixed(r.seconds, 1) << " s, one-way p50 "
+                      << Fixed(p50, 1) << " us";
+            a.oneway.insert(a.oneway.end(), part->oneway_us.begin(), part->oneway_us.end());
+            a.rtt.insert(a.rtt.end(), part->rtt_us.begin(), part->rtt_us.end());
+            a.code.insert(a.code.end(), part->code_us.begin(), part->code_us.end());
+            a.round_p50[round] = p50;
+            a.lo_packets += part->lo_packets;
+            a.exchanges += static_cast<std::uint64_t>(per_round + o.warmup);
+            a.rejected += part->rejected;
+            a.cpu_us_per_exchange_sum += part->cpu_us_per_exchange;
+            ++a.runs;
+          }
+          if (r.ok) std::cerr << "\n";
         }
       }
     }
@@ -923,7 +1030,7 @@ int RunLatency(const LatencyOptions& o) {
   std::printf(
       "\nLatency, us. one-way: A starts publishing a state -> B has computed the velocity from "
       "it (bare: has taken it); rtt: -> A has B's answer\n");
-  std::printf("%-4s %-9s %-8s %-8s %8s %8s %8s %8s %7s  %s\n", "tx", "qos", "metric", "path",
+  std::printf("%-4s %-9s %-8s %-15s %8s %8s %8s %8s %7s  %s\n", "tx", "qos", "metric", "path",
               "p50", "p99", "p99.9", "max", "n", "x bare: p50 p99 p99.9");
   bool all_met = true;
   const auto per = [](std::uint64_t v, std::uint64_t by) {
@@ -932,65 +1039,84 @@ int RunLatency(const LatencyOptions& o) {
   for (const std::string& t : o.transports) {
     for (const std::string& q : o.qos) {
       const Acc& bare = acc[t + "/" + q + "/bare"];
-      for (const std::string metric : {"one-way", "rtt"}) {
-        const Percentiles pb = Summarize(metric == "rtt" ? bare.rtt : bare.oneway);
-        json row{{"transport", t}, {"qos", q}, {"metric", metric}};
-        for (const std::string& path : paths) {
-          const Acc& a = acc[t + "/" + q + "/" + path];
-          const Percentiles pp = Summarize(metric == "rtt" ? a.rtt : a.oneway);
-          std::printf("%-4s %-9s %-8s %-8s %8.1f %8.1f %8.1f %8.0f %7zu", t.c_str(), q.c_str(),
-                      metric.c_str(), path.c_str(), pp.p50, pp.p99, pp.p999, pp.max, pp.n);
-          json pj = ToJson(pp);
-          pj["lo_packets_per_run"] = per(a.lo_packets, static_cast<std::uint64_t>(a.runs));
-          pj["lo_packets_per_exchange"] = per(a.lo_packets, a.exchanges);
-          pj["rejected"] = a.rejected;
-          pj["cpu_us_per_exchange"] = a.runs ? a.cpu_us_per_exchange_sum / a.runs : 0.0;
-          pj["failed_runs"] = a.failed;
-          if (path != "bare") {
-            const double r50 = pb.p50 > 0 ? pp.p50 / pb.p50 : 0;
-            const double r99 = pb.p99 > 0 ? pp.p99 / pb.p99 : 0;
-            const double r999 = pb.p999 > 0 ? pp.p999 / pb.p999 : 0;
-            pj["ratio_p50"] = r50;
-            pj["ratio_p99"] = r99;
-            pj["ratio_p999"] = r999;
-            std::printf("  %.2f %.2f %.2f", r50, r99, r999);
-            if (path == "mocam" && metric == "one-way") {
-              const bool met = r50 <= 1.10 && r99 <= 1.5 && pp.n >= 10000 && pb.n >= 10000;
-              all_met = all_met && met;
-              row["targets_met"] = met;
-              std::printf("  %s", met ? "targets met" : "targets NOT met");
+      // Each group against its own baseline: the separate runs against bare, the alternate
+      // path's mocam against the bare ping-pong of the same processes.
+      struct Group {
+        std::string baseline;
+        std::vector<std::string> paths;
+        std::string judged;  // the path whose one-way figures are held to the targets
+      };
+      std::vector<Group> groups{{"bare", paths, "mocam"}};
+      if (o.alternate) {
+        groups.push_back({"alternate-bare", {"alternate-bare", "alternate-mocam"}, "alternate-mocam"});
+      }
+      for (const Group& g : groups) {
+        const Acc& base = acc[t + "/" + q + "/" + g.baseline];
+        for (const std::string metric : {"one-way", "rtt"}) {
+          const Percentiles pb = Summarize(metric == "rtt" ? base.rtt : base.oneway);
+          json row{{"transport", t}, {"qos", q}, {"metric", metric}, {"baseline", g.baseline}};
+          for (const std::string& path : g.paths) {
+            const Acc& a = acc[t + "/" + q + "/" + path];
+            const Percentiles pp = Summarize(metric == "rtt" ? a.rtt : a.oneway);
+            std::printf("%-4s %-9s %-8s %-15s %8.1f %8.1f %8.1f %8.0f %7zu", t.c_str(), q.c_str(),
+                        metric.c_str(), path.c_str(), pp.p50, pp.p99, pp.p999, pp.max, pp.n);
+            json pj = ToJson(pp);
+            pj["lo_packets_per_run"] = per(a.lo_packets, static_cast<std::uint64_t>(a.runs));
+            pj["lo_packets_per_exchange"] = per(a.lo_packets, a.exchanges);
+            pj["rejected"] = a.rejected;
+            pj["cpu_us_per_exchange"] = a.runs ? a.cpu_us_per_exchange_sum / a.runs : 0.0;
+            pj["failed_runs"] = a.failed;
+            if (path != g.baseline) {
+              const double r50 = pb.p50 > 0 ? pp.p50 / pb.p50 : 0;
+              const double r99 = pb.p99 > 0 ? pp.p99 / pb.p99 : 0;
+              const double r999 = pb.p999 > 0 ? pp.p999 / pb.p999 : 0;
+              pj["ratio_p50"] = r50;
+              pj["ratio_p99"] = r99;
+              pj["ratio_p999"] = r999;
+              std::printf("  %.2f %.2f %.2f", r50, r99, r999);
+              if (path == g.judged && metric == "one-way") {
+                const bool met = r50 <= 1.10 && r99 <= 1.5 && pp.n >= 10000 && pb.n >= 10000;
+                all_met = all_met && met;
+                row["targets_met"] = met;
+                std::printf("  %s", met ? "targets met" : "targets NOT met");
+              }
             }
+            std::printf("\n");
+            row[path] = pj;
           }
-          std::printf("\n");
-          row[path] = pj;
+          out["rows"].push_back(row);
         }
-        out["rows"].push_back(row);
+        // Paired by round: the runs of one round follow each other within seconds (the
+        // alternate path's two ping-pongs even run in the same processes), so the ratio of
+        // their p50s is less exposed to the machine's drift than the pooled figures above.
+        for (const std::string& path : g.paths) {
+          if (path == g.baseline || path == "handoff") continue;
+          std::vector<double> ratios;
+          for (const auto& [round, p50] : acc[t + "/" + q + "/" + path].round_p50) {
+            const auto b = base.round_p50.find(round);
+            if (b != base.round_p50.end() && b->second > 0) ratios.push_back(p50 / b->second);
+          }
+          if (ratios.empty()) continue;
+          std::sort(ratios.begin(), ratios.end());
+          const std::size_t m = ratios.size() / 2;
+          const double median = ratios.size() % 2 ? ratios[m] : 0.5 * (ratios[m - 1] + ratios[m]);
+          const auto met =
+              std::count_if(ratios.begin(), ratios.end(), [](double r) { return r <= 1.10; });
+          const Percentiles code = Summarize(acc[t + "/" + q + "/" + path].code);
+          std::printf("%-4s %-9s %s one-way p50 / %s p50, by round: median %.2f, %.2f .. %.2f,"
+                      " <= 1.10 in %lld of %zu rounds; at B, sample taken -> velocity: p50 %.2f us"
+                      " p99 %.2f us\n",
+                      t.c_str(), q.c_str(), path.c_str(), g.baseline.c_str(), median,
+                      ratios.front(), ratios.back(), static_cast<long long>(met), ratios.size(),
+                      code.p50, code.p99);
+          json pr{{"transport", t}, {"qos", q},           {"path", path},
+                  {"baseline", g.baseline}, {"ratios", ratios}, {"median", median},
+                  {"code_at_b", ToJson(code)}};
+          out["paired"].push_back(pr);
+        }
       }
       const Acc& moc = acc[t + "/" + q + "/mocam"];
       const Acc& hand = acc[t + "/" + q + "/handoff"];
-      // Paired by round: the runs of one round follow each other within seconds, so the ratio
-      // of their p50s is less exposed to the machine's drift than the pooled figures above.
-      for (const std::string path : {"mocam", "inbox"}) {
-        std::vector<double> ratios;
-        for (const auto& [round, p50] : acc[t + "/" + q + "/" + path].round_p50) {
-          const auto b = bare.round_p50.find(round);
-          if (b != bare.round_p50.end() && b->second > 0) ratios.push_back(p50 / b->second);
-        }
-        if (ratios.empty()) continue;
-        std::sort(ratios.begin(), ratios.end());
-        const std::size_t m = ratios.size() / 2;
-        const double median = ratios.size() % 2 ? ratios[m] : 0.5 * (ratios[m - 1] + ratios[m]);
-        const auto met = std::count_if(ratios.begin(), ratios.end(), [](double r) { return r <= 1.10; });
-        const Percentiles code = Summarize(acc[t + "/" + q + "/" + path].code);
-        std::printf("%-4s %-9s %s one-way p50 / bare p50, paired by round: median %.2f, %.2f .. %.2f,"
-                    " <= 1.10 in %lld of %zu rounds; at B, sample taken -> velocity: p50 %.2f us"
-                    " p99 %.2f us\n",
-                    t.c_str(), q.c_str(), path.c_str(), median, ratios.front(),
-                    ratios.back(), static_cast<long long>(met), ratios.size(), code.p50, code.p99);
-        json pr{{"transport", t}, {"qos", q}, {"path", path}, {"ratios", ratios},
-                {"median", median}, {"code_at_b", ToJson(code)}};
-        out["paired"].push_back(pr);
-      }
       const auto cpu = [](const Acc& a) { return a.runs ? a.cpu_us_per_exchange_sum / a.runs : 0.0; };
       std::printf("%-4s %-9s CPU per exchange (both processes, all threads): bare %.1f us, handoff "
                   "%.1f us, mocam %.1f us\n",
@@ -1398,7 +1524,7 @@ int main(int argc, char** argv) {
   c->add_option("--role", child.role)->required()->check(CLI::IsMember({"ping", "echo"}));
   c->add_option("--path", child.path)
       ->required()
-      ->check(CLI::IsMember({"bare", "handoff", "mocam", "inbox"}));
+      ->check(CLI::IsMember({"bare", "handoff", "mocam", "inbox", "alternate"}));
   c->add_option("--transport", child.transport)->required()->check(CLI::IsMember({"shm", "udp"}));
   c->add_option("--qos", child.qos)->required()->check(CLI::IsMember({"lockstep", "realtime"}));
   c->add_option("--domain", child.domain)->check(CLI::Range(200, 230));
@@ -1418,6 +1544,9 @@ int main(int argc, char** argv) {
   l->add_option("--qos", qos, "lockstep,realtime");
   l->add_option("--scenario", lat.scenario, "two robots: its first shadowee and its shadower");
   l->add_option("--json", lat.json_out, "write the figures here");
+  l->add_option("--alternate", lat.alternate,
+                "also run bare and mocam in the same processes, taking turns sample by sample")
+      ->default_val(true);
 
   ThroughputOptions thr;
   CLI::App* t = app.add_subcommand("throughput", "lock-step steps/s against the bare bound");
