@@ -97,7 +97,7 @@ class LockstepAgent {
   int stage_ = 0;
   Vec2 x_n_{0, 0};  ///< own committed state: p (shadowee) or (r, θ) (shadower)
   Vec2 stage_point_{0, 0};
-  Vec2 k_[4];                          ///< own stage rates
+  Vec2 k_[4];  ///< own stage rates
   RobotSample last_;
   std::deque<RobotSample> recent_;
   bool finished_ = false;

@@ -46,7 +46,8 @@ class Agent {
         window_(lockstep_ && run_.run.recorded),
         recorder_name_(dds::ParticipantName({dds::ProcessRole::kRecorder, "", ""})) {
     if (lockstep_) {
-      peers_ = runtime::LockstepPeers(L_, robot);  // a shadower also reads what its shadowee's input needs
+      // A shadower also reads the robots its shadowee's input needs (it evaluates that input).
+      peers_ = runtime::LockstepPeers(L_, robot);
     } else {
       for (int i : L_.RequiredRobots(robot)) {
         if (i != robot) peers_.push_back(i);

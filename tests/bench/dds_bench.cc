@@ -1048,7 +1048,8 @@ int RunLatency(const LatencyOptions& o) {
       };
       std::vector<Group> groups{{"bare", paths, "mocam"}};
       if (o.alternate) {
-        groups.push_back({"alternate-bare", {"alternate-bare", "alternate-mocam"}, "alternate-mocam"});
+        groups.push_back(
+            {"alternate-bare", {"alternate-bare", "alternate-mocam"}, "alternate-mocam"});
       }
       for (const Group& g : groups) {
         const Acc& base = acc[t + "/" + q + "/" + g.baseline];
@@ -1199,7 +1200,9 @@ int RunThroughput(const ThroughputOptions& o) {
       if (!r.ok) continue;
       auto& v = path == "bare" ? bare_rtt : mocam_rtt;
       v.insert(v.end(), r.rtt_us.begin(), r.rtt_us.end());
-      if (path == "bare") bare_oneway.insert(bare_oneway.end(), r.oneway_us.begin(), r.oneway_us.end());
+      if (path == "bare") {
+        bare_oneway.insert(bare_oneway.end(), r.oneway_us.begin(), r.oneway_us.end());
+      }
       (path == "bare" ? bare_cpu : mocam_cpu) += r.cpu_us_per_exchange;
       ++(path == "bare" ? bare_runs : mocam_runs);
     }

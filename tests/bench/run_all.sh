@@ -5,7 +5,7 @@
 #   cmake -S . -B build-bench -DCMAKE_BUILD_TYPE=Release && cmake --build build-bench -j2
 #   tests/bench/run_all.sh build-bench
 #
-# What it runs, in this order (about 10 minutes on the 2-core project machine):
+# What it runs, in this order (about 15 minutes on the 2-core project machine):
 #   1. core_bench: the pure core (5 repetitions, medians);
 #   2. dds_bench cpu: mocam's own code per received sample, without DDS;
 #   3. dds_bench latency: mocam's DDS path against bare Fast DDS, interleaved rounds,
@@ -23,7 +23,7 @@
 #
 # Environment: MOCAM_BENCH_OUT (results, default BUILD/bench-results), MOCAM_BENCH_DOMAIN
 # (first of three DDS domains, default 211), MOCAM_BENCH_SAMPLES (latency samples per
-# configuration and path, default 20000), MOCAM_BENCH_ROUNDS (default 10),
+# configuration and path, default 20000), MOCAM_BENCH_ROUNDS (default 20),
 # MOCAM_BENCH_E8_TMAX (default 20), MOCAM_BENCH_SKIP (comma list of
 # core,cpu,latency,throughput,scale).
 set -euo pipefail
@@ -33,7 +33,7 @@ BUILD=$(cd "${1:-$ROOT/build-bench}" && pwd)
 OUT=${MOCAM_BENCH_OUT:-$BUILD/bench-results}
 DOMAIN=${MOCAM_BENCH_DOMAIN:-211}
 SAMPLES=${MOCAM_BENCH_SAMPLES:-20000}
-ROUNDS=${MOCAM_BENCH_ROUNDS:-10}
+ROUNDS=${MOCAM_BENCH_ROUNDS:-20}
 E8_TMAX=${MOCAM_BENCH_E8_TMAX:-20}
 SKIP=${MOCAM_BENCH_SKIP:-}
 
@@ -72,7 +72,7 @@ if ! skip cpu; then
   "$DDS" cpu > "$OUT/cpu.txt"
 fi
 if ! skip latency; then
-  echo "== dds_bench latency ($SAMPLES samples x 3 paths x 4 configurations, $ROUNDS rounds)" >&2
+  echo "== dds_bench latency ($SAMPLES samples x 5 paths x 4 configurations, $ROUNDS rounds)" >&2
   "$DDS" latency --samples "$SAMPLES" --rounds "$ROUNDS" --domain "$DOMAIN" \
     --json "$OUT/latency.json" > "$OUT/latency.txt"
 fi
@@ -141,8 +141,19 @@ if core:
 lat = load("latency.json")
 if lat:
     for r in lat["rows"]:
-        b, m, h, i = r["bare"], r["mocam"], r["handoff"], r["inbox"]
         what = "%s %s %s" % (r["transport"], r["qos"], r["metric"])
+        if r.get("baseline") == "alternate-bare":
+            # bare and mocam in the same processes, taking turns sample by sample
+            ab, am = r["alternate-bare"], r["alternate-mocam"]
+            for q, key, limit in (("p50", "p50_us", 1.10), ("p99", "p99_us", 1.5)):
+                ratio = am[key] / ab[key] if ab[key] else 0
+                target = ""
+                if r["metric"] == "one-way":
+                    target = "<= %.2fx: %s" % (limit, "met" if ratio <= limit else "NOT met")
+                row("latency (us)", "%s %s, alternate" % (what, q), "%.1f" % am[key],
+                    "%.1f" % ab[key], "%.2fx" % ratio, target)
+            continue
+        b, m, h, i = r["bare"], r["mocam"], r["handoff"], r["inbox"]
         for q, key, limit in (("p50", "p50_us", 1.10), ("p99", "p99_us", 1.5), ("p99.9", "p999_us", None)):
             ratio = m[key] / b[key] if b[key] else 0
             target = ""
@@ -151,6 +162,12 @@ if lat:
             row("latency (us)", "%s %s" % (what, q), "%.1f" % m[key], "%.1f" % b[key],
                 "%.2fx (hand-off %.2fx, inbox %.2fx)" % (ratio, h[key] / b[key] if b[key] else 0,
                                                           i[key] / b[key] if b[key] else 0), target)
+    for pr in lat.get("paired", []):
+        if pr["path"] == "inbox":
+            continue
+        row("latency (us)", "%s %s one-way p50, %s / %s by round" % (pr["transport"], pr["qos"],
+            pr["path"], pr["baseline"]), "", "", "median %.2fx (%.2f .. %.2f, %d rounds)" % (
+            pr["median"], min(pr["ratios"]), max(pr["ratios"]), len(pr["ratios"])), "")
     row("latency (us)", "samples per path and configuration", str(lat["rows"][0]["mocam"]["samples"]))
 for name in ("paper-scenario-1", "eight-robots-obstacles"):
     th = load("throughput-%s.json" % name)
@@ -160,6 +177,11 @@ for name in ("paper-scenario-1", "eight-robots-obstacles"):
         "%.0f" % th["steps_per_s"], "%.0f" % th["latency_bound_steps_per_s"],
         "%.1f%%" % (100 * th["share_of_latency_bound"]),
         ">= 70%%: %s" % ("met" if th["share_of_latency_bound"] >= 0.7 else "NOT met"))
+    if "one_way_bound_steps_per_s" in th:
+        row("lock-step (steps/s)", "  same vs 1/(4 bare one-way p50)", "%.0f" % th["steps_per_s"],
+            "%.0f" % th["one_way_bound_steps_per_s"],
+            "%.1f%%" % (100 * th["steps_per_s"] / th["one_way_bound_steps_per_s"]
+                        if th["one_way_bound_steps_per_s"] else 0), "")
     row("lock-step (steps/s)", "  same vs min(that, CPU bound)", "%.0f" % th["steps_per_s"],
         "%.0f" % th["bound_steps_per_s"], "%.1f%%" % (100 * th["share_of_bound"]),
         ">= 70%%: %s" % ("met" if th["share_of_bound"] >= 0.7 else "NOT met"))
