@@ -4,8 +4,8 @@
 /// `mocam agent --id ROBOT`: one robot as its own process. Takes its role and parameters from
 /// the published scenario, computes its own share of controller (6) from its own state and the
 /// admitted states of the robots it needs (LyapunovFunction::RequiredRobots; in lock-step
-/// runtime::LockstepPeers), advances its
-/// plant, and publishes its state; lock-step or real time as the scenario's run says.
+/// runtime::LockstepPeers), advances its plant, and publishes its state; lock-step or real time
+/// as the scenario's run says.
 
 #include <chrono>
 #include <string>
