@@ -148,9 +148,15 @@ class Agent {
       auto& recent = recent_keys_[robot];
       recent.push_back({sample.step, sample.stage, wire.sequence_number});
       if (recent.size() > 8) recent.pop_front();
-      if (lockstep_ && lockstep_agent_) lockstep_agent_->Receive(sample);
-      if (lockstep_ && !lockstep_agent_) early_.push_back(sample);
-      latest_[robot] = {sample, a->meta.received};
+      if (lockstep_) {
+        if (lockstep_agent_) {
+          lockstep_agent_->Receive(sample);
+        } else {
+          early_.push_back(sample);
+        }
+      } else {
+        latest_[robot] = {sample, a->meta.received};  // what the real-time control step reads
+      }
       return true;
     }
     if (auto* lost = std::get_if<WriterLost>(&event)) {
@@ -566,7 +572,7 @@ class Agent {
   const std::int64_t process_start_unix_ns_ = NowUnixNs();
   const std::chrono::seconds rejoin_timeout_{30};
   std::vector<runtime::RobotSample> early_;
-  std::map<int, Latest> latest_;
+  std::map<int, Latest> latest_;  ///< real time: the newest admitted state of each peer
   struct ReceivedKey {
     std::uint64_t step;
     int stage;
