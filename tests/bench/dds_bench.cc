@@ -74,6 +74,7 @@
 #include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 #include <fastrtps/utils/IPLocator.h>
 #include <fstream>
+#include <future>
 #include <iostream>
 #include <map>
 #include <memory>
@@ -361,6 +362,10 @@ class Baton {
   int turn_ = 0;
 };
 Baton* g_baton = nullptr;
+// Alternate path: set once the bare participant exists, so that the process creates its two
+// participants one after the other (created at the same time on two threads, UDP runs
+// sometimes never matched their bare participants: 3 of 80 runs).
+std::promise<void>* g_bare_created = nullptr;
 
 int RunBareChild(const ChildOptions& o, const core::Scenario& scenario, ChildResult* result) {
   const bool ping = o.role == "ping";
@@ -375,6 +380,7 @@ int RunBareChild(const ChildOptions& o, const core::Scenario& scenario, ChildRes
   auto* factory = fdds::DomainParticipantFactory::get_instance();
   fdds::DomainParticipant* p = factory->create_participant(
       static_cast<fdds::DomainId_t>(o.domain), pqos, nullptr, fdds::StatusMask::none());
+  if (g_bare_created != nullptr) g_bare_created->set_value();
   if (p == nullptr) return 3;
   fdds::TypeSupport type(new msg::RobotStatePubSubType());
   type.register_type(p);
@@ -694,11 +700,15 @@ int RunAlternateChild(const ChildOptions& o) {
   mocam.out = o.out + ".mocam";
   Baton baton;
   if (o.role == "ping") g_baton = &baton;
+  std::promise<void> bare_created;
+  g_bare_created = &bare_created;
   int bare_status = 3;
   std::thread bare_thread([&] { bare_status = RunOneChild(bare); });
+  bare_created.get_future().wait_for(std::chrono::seconds(30));
   const int mocam_status = RunOneChild(mocam);
   bare_thread.join();
   g_baton = nullptr;
+  g_bare_created = nullptr;
   return std::max(bare_status, mocam_status);
 }
 
