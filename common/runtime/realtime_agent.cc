@@ -8,6 +8,14 @@ namespace {
 std::size_t U(int i) { return static_cast<std::size_t>(i); }
 }  // namespace
 
+std::vector<int> RealtimePeers(const core::LyapunovFunction& L, int robot) {
+  std::vector<int> peers;
+  for (int i : L.RequiredRobots(robot)) {
+    if (i != robot) peers.push_back(i);
+  }
+  return peers;
+}
+
 RealtimeAgent::RealtimeAgent(const core::LyapunovFunction& L, int robot, Plant* plant,
                              double stale_timeout_s, double time_scale)
     : L_(L),
@@ -18,12 +26,9 @@ RealtimeAgent::RealtimeAgent(const core::LyapunovFunction& L, int robot, Plant* 
       plant_(plant),
       stale_timeout_s_(stale_timeout_s),
       time_scale_(time_scale),
+      peers_(RealtimePeers(L, robot)),
       ws_(L.num_robots()),
-      x_(layout_.size(), 0.0) {
-  for (int i : L.RequiredRobots(robot)) {
-    if (i != robot) peers_.push_back(i);
-  }
-}
+      x_(layout_.size(), 0.0) {}
 
 RobotSample RealtimeAgent::Current(double t_s) const {
   RobotSample s;

@@ -29,6 +29,10 @@ struct PeerState {
   double age_s = 0.0;  ///< wall-clock age of the sample at this tick, s
 };
 
+/// The robots whose states the real-time agent of `robot` reads: L.RequiredRobots(robot)
+/// without `robot` itself, ascending.
+std::vector<int> RealtimePeers(const core::LyapunovFunction& L, int robot);
+
 class RealtimeAgent {
  public:
   /// `L` and `plant` must outlive the agent. A peer state older than `stale_timeout_s` (wall

@@ -45,14 +45,9 @@ class Agent {
         stage_filter_(scenario_, {run_.run.run_id, run_.run.stale_timeout, {}}),
         window_(lockstep_ && run_.run.recorded),
         recorder_name_(dds::ParticipantName({dds::ProcessRole::kRecorder, "", ""})) {
-    if (lockstep_) {
-      // A shadower also reads the robots its shadowee's input needs (it evaluates that input).
-      peers_ = runtime::LockstepPeers(L_, robot);
-    } else {
-      for (int i : L_.RequiredRobots(robot)) {
-        if (i != robot) peers_.push_back(i);
-      }
-    }
+    // In lock-step a shadower also reads the robots its shadowee's input needs (it evaluates
+    // that input).
+    peers_ = lockstep_ ? runtime::LockstepPeers(L_, robot) : runtime::RealtimePeers(L_, robot);
     // Samples are handled on the Fast DDS thread that received them (OnArrival): a lock-step
     // agent computes and publishes its next stage there, without waking its own thread.
     readers_ = std::make_unique<StateReaders>(

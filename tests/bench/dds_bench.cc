@@ -124,20 +124,19 @@ constexpr double kStepS = 1e-4;
 /// A ping without its answer after this long fails the run.
 constexpr std::chrono::seconds kAnswerTimeout{10};
 
-std::int64_t NowNs() {
-  // steady_clock is CLOCK_MONOTONIC on Linux: one clock for every process of this host.
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now().time_since_epoch())
-      .count();
+// steady_clock is CLOCK_MONOTONIC on Linux: one clock for every process of this host.
+std::int64_t Ns(Clock::time_point t) {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(t.time_since_epoch()).count();
 }
+
+std::int64_t NowNs() { return Ns(Clock::now()); }
 
 std::size_t U(int i) { return static_cast<std::size_t>(i); }
 
 // When the Reader took the sample of a StateArrival (SampleMeta::received), as NowNs.
 std::int64_t TakenNs(const services::InboxEvent& e) {
   const auto* a = std::get_if<services::StateArrival>(&e);
-  if (a == nullptr) return 0;
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(a->meta.received.time_since_epoch())
-      .count();
+  return a == nullptr ? 0 : Ns(a->meta.received);
 }
 
 // --- configuration ---------------------------------------------------------------------------
