@@ -3,6 +3,9 @@
 /// @file
 /// Which generated PubSubType serialises which message (used by Writer<Msg> and Reader<Msg>).
 
+#include <fastdds/dds/topic/TypeSupport.hpp>
+#include <mutex>
+
 #include "idl/mocamPubSubTypes.h"
 
 namespace mocam::dds {
@@ -35,5 +38,37 @@ template <>
 struct MessageTraits<geometry_msgs::msg::PoseStamped> {
   using PubSubType = geometry_msgs::msg::PoseStampedPubSubType;
 };
+
+/// A generated PubSubType whose getKey may be called from several threads at once.
+///
+/// fastddsgen's getKey serialises the key into a buffer and an MD5 state that are members of
+/// the PubSubType object, and a participant's readers and writers of a type all share the one
+/// registered object. Two threads computing a key at once (a write on an agent's own thread, a
+/// sample on a Fast DDS receive thread, two receive threads) then garble each other's
+/// instance handle: a reader with max_instances 1 (lock-step) rejects the sample as a new
+/// instance, and acknowledges it, so it is lost for good; a writer fails the write with
+/// TIMEOUT. Seen with the bare lock-step exchange of dds_bench, whose main thread writes while
+/// its listeners receive (docs/PERFORMANCE.md): with the generated type 8 of 10 runs of paper
+/// scenario 1 stalled within 2 000 steps and every run had a rejected sample or a failed write;
+/// with this one, 10 of 10 ran clean. One uncontended lock per key.
+template <typename PubSubType>
+class KeySafeType : public PubSubType {
+ public:
+  bool getKey(void* data, eprosima::fastrtps::rtps::InstanceHandle_t* handle,
+              bool force_md5 = false) override {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return PubSubType::getKey(data, handle, force_md5);
+  }
+
+ private:
+  std::mutex mutex_;
+};
+
+/// The type support that readers and writers of `Msg` register (KeySafeType).
+template <typename Msg>
+eprosima::fastdds::dds::TypeSupport MakeTypeSupport() {
+  return eprosima::fastdds::dds::TypeSupport(
+      new KeySafeType<typename MessageTraits<Msg>::PubSubType>());
+}
 
 }  // namespace mocam::dds

@@ -93,8 +93,7 @@ class Reader {
         topic_(topic),
         listener_(this),
         callbacks_(std::move(callbacks)) {
-    eprosima::fastdds::dds::Topic* t = participant_->GetTopic(
-        topic_, eprosima::fastdds::dds::TypeSupport(new typename MessageTraits<Msg>::PubSubType()));
+    eprosima::fastdds::dds::Topic* t = participant_->GetTopic(topic_, MakeTypeSupport<Msg>());
     reader_ = participant_->subscriber()->create_datareader(
         t, qos, &listener_, eprosima::fastdds::dds::StatusMask::all());
     if (reader_ == nullptr) {

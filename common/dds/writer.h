@@ -49,8 +49,7 @@ class Writer {
         topic_(topic),
         listener_(this),
         callbacks_(std::move(callbacks)) {
-    eprosima::fastdds::dds::Topic* t = participant_->GetTopic(
-        topic_, eprosima::fastdds::dds::TypeSupport(new typename MessageTraits<Msg>::PubSubType()));
+    eprosima::fastdds::dds::Topic* t = participant_->GetTopic(topic_, MakeTypeSupport<Msg>());
     writer_ = participant_->publisher()->create_datawriter(
         t, qos, &listener_, eprosima::fastdds::dds::StatusMask::all());
     if (writer_ == nullptr) {

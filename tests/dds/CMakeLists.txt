@@ -14,6 +14,8 @@ endforeach()
 # Generated types and CDR, but no participant.
 mocam_add_test(conversions_test SOURCES conversions_test.cc LIBS mocam_dds_test_support
                LABELS unit)
+mocam_add_test(key_safe_type_test SOURCES key_safe_type_test.cc LIBS mocam_dds_test_support
+               LABELS unit)
 
 # Participant QoS only (profiles loaded, no participant created).
 mocam_add_test(lan_peers_qos_test SOURCES lan_peers_qos_test.cc LIBS mocam_dds_test_support
