@@ -94,6 +94,7 @@
 #include "common/core/state.h"
 #include "common/dds/embedded_profiles.h"
 #include "common/dds/identity.h"
+#include "common/dds/message_types.h"
 #include "common/dds/participant.h"
 #include "common/dds/qos.h"
 #include "common/dds/run_settings.h"
@@ -181,6 +182,7 @@ fdds::DomainParticipantQos BareParticipantQos(bool shm, const std::string& name)
   auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
   udp->interfaceWhiteList.push_back("127.0.0.1");
   udp->maxInitialPeersRange = 120;
+  udp->sendBufferSize = udp->receiveBufferSize = 4194304;  // as deploy/profiles/local.xml
   qos.transport().user_transports.push_back(udp);
   auto& builtin = qos.wire_protocol().builtin;
   builtin.discovery_config.discoveryProtocol = frtps::DiscoveryProtocol_t::SIMPLE;
@@ -302,19 +304,19 @@ class BareReaderListener : public fdds::DataReaderListener {
  public:
   std::function<void(msg::RobotState&)> on_sample;
   std::atomic<int> matched{0};
+  // The sample is local, as in dds::Reader: Fast DDS can call this on two of its threads at
+  // once (a sample and a repair), and a shared buffer then loses one of them.
   void on_data_available(fdds::DataReader* reader) override {
+    msg::RobotState sample;
     fdds::SampleInfo info;
-    while (reader->take_next_sample(&sample_, &info) == ReturnCode_t::RETCODE_OK) {
-      if (info.valid_data) on_sample(sample_);
+    while (reader->take_next_sample(&sample, &info) == ReturnCode_t::RETCODE_OK) {
+      if (info.valid_data) on_sample(sample);
     }
   }
   void on_subscription_matched(fdds::DataReader*,
                                const fdds::SubscriptionMatchedStatus& s) override {
     matched.store(s.current_count);
   }
-
- private:
-  msg::RobotState sample_;
 };
 
 class BareWriterListener : public fdds::DataWriterListener {
@@ -1147,6 +1149,310 @@ int RunLatency(const LatencyOptions& o) {
   return 0;
 }
 
+// --- the bare lock-step exchange -------------------------------------------------------------
+//
+// What bare Fast DDS achieves with the same samples as a lock-step run of a scenario: one process
+// per robot, each subscribed to the state and stage topics of exactly the robots its agent reads
+// (runtime::LockstepPeers), plus two watchers (the coordinator and the recorder) subscribed to
+// every robot's state topic; same payload, QoS (lock-step) and transports (shared memory and
+// loopback UDP) as the run. Robot k writes global stage g = 4n + s (the committed state of step
+// n on its state topic for s = 0, stage point X^{n,s} on its stage topic otherwise), waits until
+// it has stage g of every peer, and writes g + 1: the lock-step protocol without any of mocam's
+// code (no admission, no RK4, no recorder window). Its steps per second are the measured
+// counterpart of the bounds of `dds_bench throughput`, CPU included.
+
+struct ExchangeChildOptions {
+  int index = 0;  // robot index in services::RobotIds order; >= robots: a watcher
+  int domain = 213;
+  int steps = 0;
+  std::string scenario;
+  std::string out;  // result JSON; `out`.ready once matched
+  std::string go;   // starts once this file exists
+};
+
+int RunExchangeChild(const ExchangeChildOptions& o) {
+  prctl(PR_SET_PDEATHSIG, SIGKILL);
+  const core::Scenario scenario = core::LoadScenarioFile(o.scenario);
+  const std::vector<std::string> ids = services::RobotIds(scenario);
+  const int robots = static_cast<int>(ids.size());
+  const bool watcher = o.index >= robots;
+  const core::LyapunovFunction L(scenario);
+  std::vector<int> peers;
+  int state_readers = 2, stage_readers = 0;  // of this robot's writers: watchers, peers
+  if (watcher) {
+    for (int r = 0; r < robots; ++r) peers.push_back(r);
+  } else {
+    peers = runtime::LockstepPeers(L, o.index);
+    for (int r = 0; r < robots; ++r) {
+      const std::vector<int> of_r =
+          r == o.index ? std::vector<int>{} : runtime::LockstepPeers(L, r);
+      if (std::find(of_r.begin(), of_r.end(), o.index) != of_r.end()) {
+        ++state_readers;
+        ++stage_readers;
+      }
+    }
+  }
+  const fdds::DomainParticipantQos pqos =
+      BareParticipantQos(true, "mocam-bench/exchange/" + std::to_string(o.index));
+  const std::vector<std::string> violations = dds::ConfinementViolations(pqos);
+  if (!violations.empty()) {
+    for (const auto& v : violations) std::cerr << "bare participant not confined: " << v << "\n";
+    return 2;
+  }
+  auto* factory = fdds::DomainParticipantFactory::get_instance();
+  fdds::DomainParticipant* p = factory->create_participant(static_cast<fdds::DomainId_t>(o.domain),
+                                                           pqos, nullptr, fdds::StatusMask::none());
+  if (p == nullptr) return 3;
+  // Not the generated type: its getKey is not thread-safe, and here, unlike in the ping-pong,
+  // the main thread writes while Fast DDS's threads receive (dds::KeySafeType).
+  fdds::TypeSupport type = dds::MakeTypeSupport<msg::RobotState>();
+  type.register_type(p);
+  const dds::TopicQos qos = StateQos("lockstep");
+  std::map<std::string, fdds::Topic*> topics;
+  const auto topic = [&](const std::string& name) {
+    fdds::Topic*& t = topics[name];
+    if (t == nullptr) t = p->create_topic(name, type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
+    return t;
+  };
+  fdds::Publisher* pub = p->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
+  fdds::Subscriber* sub = p->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
+
+  // Received samples by global stage (robots), or in all (watchers). A robot writes stage g as
+  // soon as it has stage g - 1 of every peer, on the thread that completed it (a Fast DDS
+  // thread, as mocam's agents do: no hand-off), under `mutex`.
+  const int stages = 4 * o.steps;
+  const int need = static_cast<int>(peers.size());
+  std::mutex mutex;
+  std::condition_variable cv;
+  std::vector<int> have(U(stages), 0);
+  int received = 0;
+  int next = 0;  // the next stage to write
+  bool write_failed = false;
+  fdds::DataWriter* state_writer = nullptr;
+  fdds::DataWriter* stage_writer = nullptr;
+  msg::RobotState m = BarePayload(scenario);
+  if (!watcher) m.robot_id(ids[U(o.index)]);
+  const auto advance = [&] {  // under mutex
+    while (!write_failed && next < stages && (next == 0 || have[U(next - 1)] >= need)) {
+      m.step(static_cast<std::uint64_t>(next / 4));
+      m.stage(static_cast<std::uint8_t>(next % 4));
+      m.sequence_number(static_cast<std::uint64_t>(next + 1));
+      m.t(kStepS * (next / 4));
+      const ReturnCode_t rc =
+          (next % 4 == 0 ? state_writer : stage_writer)->write(&m, fdds::HANDLE_NIL);
+      if (rc != ReturnCode_t::RETCODE_OK) {
+        std::cerr << "exchange " << o.index << ": write of stage " << next << " failed (code "
+                  << rc() << ")\n";
+        write_failed = true;
+      }
+      ++next;
+    }
+  };
+  bool started = false;
+  const auto done = [&] {  // under mutex
+    if (watcher) return received >= robots * o.steps;
+    return write_failed || (next == stages && have[U(stages - 1)] >= need);
+  };
+  std::deque<BareReaderListener> listeners;
+  std::vector<fdds::DataReader*> readers;
+  for (int r : peers) {
+    for (const bool stage_topic : {false, true}) {
+      if (stage_topic && watcher) continue;
+      BareReaderListener& l = listeners.emplace_back();
+      l.on_sample = [&](msg::RobotState& sample) {
+        const std::uint64_t g = 4 * sample.step() + sample.stage();
+        bool finished = false;
+        {
+          std::lock_guard<std::mutex> lock(mutex);
+          ++received;
+          if (g < have.size()) ++have[g];
+          if (started && !watcher) advance();
+          finished = done();
+        }
+        if (finished) cv.notify_one();  // wakes the main thread once, not per sample
+      };
+      const std::string name =
+          stage_topic ? dds::RobotStageTopic(ids[U(r)]) : dds::RobotStateTopic(ids[U(r)]);
+      readers.push_back(
+          sub->create_datareader(topic(name), qos.reader, &l, fdds::StatusMask::all()));
+      if (readers.back() == nullptr) return 3;
+    }
+  }
+  BareWriterListener state_wl, stage_wl;
+  if (!watcher) {
+    state_writer = pub->create_datawriter(topic(dds::RobotStateTopic(ids[U(o.index)])), qos.writer,
+                                          &state_wl, fdds::StatusMask::all());
+    stage_writer = pub->create_datawriter(topic(dds::RobotStageTopic(ids[U(o.index)])), qos.writer,
+                                          &stage_wl, fdds::StatusMask::all());
+    if (state_writer == nullptr || stage_writer == nullptr) return 3;
+  }
+
+  json result;
+  int status = 0;
+  const bool matched = WaitUntil(
+      [&] {
+        if (!watcher &&
+            (state_wl.matched.load() < state_readers || stage_wl.matched.load() < stage_readers)) {
+          return false;
+        }
+        for (const auto& l : listeners) {
+          if (l.matched.load() < 1) return false;
+        }
+        return true;
+      },
+      std::chrono::seconds(60));
+  if (!matched) {
+    std::cerr << "exchange " << o.index << ": not matched within 60 s\n";
+    status = 3;
+  } else {
+    std::ofstream(o.out + ".ready") << "ready\n";
+    if (!WaitUntil([&] { return access(o.go.c_str(), F_OK) == 0; }, std::chrono::seconds(120))) {
+      std::cerr << "exchange " << o.index << ": no start within 120 s\n";
+      status = 3;
+    }
+  }
+  if (status == 0) {
+    const double cpu0 = ProcessCpuSeconds();
+    const std::int64_t t_start = NowNs();
+    std::unique_lock<std::mutex> lock(mutex);
+    started = true;
+    if (!watcher) advance();
+    // Fails after kAnswerTimeout without progress.
+    for (int progress = -1; !done() && status == 0;) {
+      const int now = watcher ? received : next;
+      if (now == progress) {
+        if (watcher) {
+          std::cerr << "exchange watcher: " << received << " of " << robots * o.steps
+                    << " states\n";
+        } else {
+          std::cerr << "exchange " << o.index << ": stage " << next - 1 << " of " << stages << ": "
+                    << have[U(next - 1)] << " of " << need << " peers\n";
+        }
+        for (fdds::DataReader* reader : readers) {
+          fdds::SampleRejectedStatus rejected;
+          reader->get_sample_rejected_status(rejected);
+          if (rejected.total_count > 0) {
+            std::cerr << "  " << reader->get_topicdescription()->get_name() << ": "
+                      << rejected.total_count << " sample(s) rejected (last reason "
+                      << static_cast<int>(rejected.last_reason) << ")\n";
+          }
+        }
+        status = 3;
+        break;
+      }
+      progress = now;
+      cv.wait_for(lock, kAnswerTimeout, done);
+    }
+    if (write_failed) status = 3;
+    lock.unlock();
+    result["t_start_ns"] = t_start;
+    result["t_end_ns"] = NowNs();
+    result["cpu_s"] = ProcessCpuSeconds() - cpu0;
+    result["received"] = received;
+  }
+  for (fdds::DataWriter* w : {state_writer, stage_writer}) {
+    if (w != nullptr) w->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(2, 0));
+  }
+  const std::vector<std::string> bad = NonLoopbackSockets();
+  for (const auto& s : bad) std::cerr << "NOT ON LOOPBACK: " << s << "\n";
+  if (!bad.empty() && status == 0) status = 4;
+  result["bad_sockets"] = bad;
+  p->delete_contained_entities();
+  factory->delete_participant(p);
+  std::ofstream(o.out) << result.dump();
+  return status;
+}
+
+struct ExchangeResult {
+  bool ok = false;
+  int processes = 0;
+  double steps_per_s = 0;
+  double seconds = 0;
+  double cpu_s = 0;  // all processes, start to end
+};
+
+// Runs the bare exchange of `scenario_file`'s robots for `steps` steps on `domain`.
+ExchangeResult RunExchange(Driver& d, const std::string& scenario_file, int steps, int domain) {
+  const core::Scenario scenario = core::LoadScenarioFile(scenario_file);
+  const int robots = scenario.num_shadowees() + scenario.num_shadowers();
+  ExchangeResult r;
+  r.processes = robots + 2;
+  const std::string go = d.workdir + "/exchange.go";
+  const auto out = [&](int i) { return d.workdir + "/exchange." + std::to_string(i) + ".json"; };
+  std::remove(go.c_str());
+  std::vector<pid_t> pids;
+  for (int i = 0; i < r.processes; ++i) {
+    std::remove(out(i).c_str());
+    std::remove((out(i) + ".ready").c_str());
+    pids.push_back(d.Spawn({d.self, "exchange-child", "--index", std::to_string(i), "--domain",
+                            std::to_string(domain), "--steps", std::to_string(steps), "--scenario",
+                            scenario_file, "--out", out(i), "--go", go}));
+  }
+  const bool ready = WaitUntil(
+      [&] {
+        for (int i = 0; i < r.processes; ++i) {
+          if (access((out(i) + ".ready").c_str(), F_OK) != 0) return false;
+        }
+        return true;
+      },
+      std::chrono::seconds(60));
+  if (ready) std::ofstream(go) << "go\n";
+  // Without a start the children give up by themselves (120 s).
+  const std::vector<int> st =
+      d.WaitAll(pids, Clock::now() + std::chrono::seconds(ready ? 60 : 150) +
+                          steps * std::chrono::milliseconds(20));
+  std::int64_t t_start = 0, t_end = 0;
+  bool ok = ready;
+  for (int i = 0; i < r.processes; ++i) {
+    if (st[U(i)] != 0) {
+      std::cerr << "dds_bench: exchange process " << i << " exit " << st[U(i)] << "\n";
+      ok = false;
+    }
+    try {
+      json j;
+      std::ifstream(out(i)) >> j;
+      if (j.contains("t_start_ns")) {
+        const auto s = j["t_start_ns"].get<std::int64_t>(), e = j["t_end_ns"].get<std::int64_t>();
+        if (i < robots) {
+          t_start = t_start == 0 ? s : std::min(t_start, s);
+          t_end = std::max(t_end, e);
+        }
+        r.cpu_s += j["cpu_s"].get<double>();
+      }
+    } catch (const std::exception& e) {
+      std::cerr << "dds_bench: exchange process " << i << ": bad output: " << e.what() << "\n";
+      ok = false;
+    }
+    std::remove(out(i).c_str());
+    std::remove((out(i) + ".ready").c_str());
+  }
+  std::remove(go.c_str());
+  d.CleanShmIfKilled();
+  r.seconds = static_cast<double>(t_end - t_start) * 1e-9;
+  r.ok = ok && r.seconds > 0;
+  r.steps_per_s = r.ok ? steps / r.seconds : 0.0;
+  return r;
+}
+
+// `dds_bench exchange`: the bare exchange alone.
+int RunBareExchange(const std::string& scenario_file, int steps, int domain) {
+  Driver d = MakeDriver(scenario_file);
+  const std::uint64_t eth0 = ReadCounter("eth0", "tx_packets");
+  const ExchangeResult r = RunExchange(d, scenario_file, steps, domain);
+  RemoveWorkdir(d);
+  if (!r.ok) {
+    std::printf("bare exchange: FAILED\n");
+    return 1;
+  }
+  std::printf(
+      "bare exchange of %s (%d processes), %d steps in %.2f s: %.1f steps/s (%.0f us per "
+      "stage), %.2f cores; eth0 tx packets %llu\n",
+      scenario_file.c_str(), r.processes, steps, r.seconds, r.steps_per_s,
+      1e6 / (4 * r.steps_per_s), r.cpu_s / r.seconds,
+      static_cast<unsigned long long>(ReadCounter("eth0", "tx_packets") - eth0));
+  return 0;
+}
+
 // --- dds_bench throughput --------------------------------------------------------------------
 
 struct ThroughputOptions {
@@ -1159,6 +1465,7 @@ struct ThroughputOptions {
   int warmup = 300;
   double t_max = 0;  // > 0: override integration.t_max
   int timeout_s = 0;
+  int exchange_steps = 2000;  // of the bare exchange after the run (0: none)
   std::string json_out;
 };
 
@@ -1301,6 +1608,13 @@ int RunThroughput(const ThroughputOptions& o) {
   std::cerr << "throughput: mocam run exit " << run_status << "\n";
 
   pings("after the run");
+  // The bare exchange of the same robots, peers, watchers and QoS (on the ping-pongs' domain).
+  ExchangeResult exchange;
+  if (o.exchange_steps > 0) {
+    exchange = RunExchange(d, scenario_file, o.exchange_steps, o.ping_domain);
+    std::cerr << "throughput: bare exchange: "
+              << (exchange.ok ? Fixed(exchange.steps_per_s, 1) + " steps/s" : "FAILED") << "\n";
+  }
   const std::uint64_t eth0_delta = ReadCounter("eth0", "tx_packets") - eth0;
 
   // Steps: the committed steps up to the coordinator's t_end ("done: ... at t = X s").
@@ -1381,11 +1695,24 @@ int RunThroughput(const ThroughputOptions& o) {
               latency_bound, 100 * share_latency, share_latency >= 0.7 ? "met" : "NOT met");
   std::printf("  one-way bound 1/(4 x bare one-way p50 %.1f us) = %.1f steps/s: measured %.1f%%\n",
               pw.p50, one_way_bound, one_way_bound > 0 ? 100 * steps_per_s / one_way_bound : 0.0);
-  std::printf("  CPU bound %g cores / (4 x %g deliveries per stage x %.1f us bare CPU per delivery)"
-              " = %.1f steps/s\n",
-              cores, deliveries, bare_cpu_per_delivery_us, cpu_bound);
+  std::printf(
+      "  CPU bound %g cores / (4 x %g deliveries per stage x %.1f us bare CPU per delivery)"
+      " = %.1f steps/s\n",
+      cores, deliveries, bare_cpu_per_delivery_us, cpu_bound);
   std::printf("  min of the two = %.1f steps/s: measured %.1f%% -> %s\n", bound, 100 * share,
               share >= 0.7 ? "met" : "NOT met");
+  if (exchange.ok) {
+    std::printf(
+        "  bare exchange (%d processes: the robots with the same peers, 2 watchers; same "
+        "payload, QoS, transports), %d steps: %.1f steps/s (%.0f us per stage), %.2f cores,"
+        " %.1f us CPU per delivery: measured %.1f%% of it\n",
+        exchange.processes, o.exchange_steps, exchange.steps_per_s,
+        1e6 / (4 * exchange.steps_per_s), exchange.cpu_s / exchange.seconds,
+        1e6 * exchange.cpu_s / (4.0 * o.exchange_steps * deliveries),
+        100 * steps_per_s / exchange.steps_per_s);
+  } else if (o.exchange_steps > 0) {
+    std::printf("  bare exchange: FAILED\n");
+  }
   std::printf("  CPU between start and done: %.2f s in %.2f s wall (%.2f cores):", run_cpu, seconds,
               seconds > 0 ? run_cpu / seconds : 0.0);
   for (const auto& [role, c] : role_cpu) {
@@ -1424,6 +1751,13 @@ int RunThroughput(const ThroughputOptions& o) {
            {"share_of_bound", share},
            {"run_cpu_s", run_cpu},
            {"run_cpu_by_role", roles},
+           {"bare_exchange", exchange.ok ? json{{"steps", o.exchange_steps},
+                                                {"processes", exchange.processes},
+                                                {"steps_per_s", exchange.steps_per_s},
+                                                {"seconds", exchange.seconds},
+                                                {"cpu_s", exchange.cpu_s},
+                                                {"share", steps_per_s / exchange.steps_per_s}}
+                                         : json()},
            {"stall_republications", stalls},
            {"lost_reports", lost},
            {"eth0_tx_packets", eth0_delta}};
@@ -1570,7 +1904,26 @@ int main(int argc, char** argv) {
   t->add_option("--rtt-samples", thr.rtt_samples, "round trips per path (half before, half after)");
   t->add_option("--t-max", thr.t_max, "override integration.t_max of the scenario, s");
   t->add_option("--timeout", thr.timeout_s, "mocam run --timeout, s");
+  t->add_option("--exchange-steps", thr.exchange_steps,
+                "steps of the bare lock-step exchange after the run (0: none)");
   t->add_option("--json", thr.json_out, "write the figures here");
+
+  ExchangeChildOptions xchild;
+  CLI::App* xc = app.add_subcommand("exchange-child", "internal: one process of a bare exchange");
+  xc->add_option("--index", xchild.index)->required()->check(CLI::NonNegativeNumber);
+  xc->add_option("--domain", xchild.domain)->check(CLI::Range(200, 230));
+  xc->add_option("--steps", xchild.steps)->required()->check(CLI::PositiveNumber);
+  xc->add_option("--scenario", xchild.scenario)->required();
+  xc->add_option("--out", xchild.out)->required();
+  xc->add_option("--go", xchild.go)->required();
+
+  std::string x_scenario = lat.scenario;
+  int x_steps = 2000, x_domain = 213;
+  CLI::App* x = app.add_subcommand(
+      "exchange", "bare Fast DDS lock-step exchange of a scenario's robots, steps/s");
+  x->add_option("--scenario", x_scenario);
+  x->add_option("--steps", x_steps)->check(CLI::PositiveNumber);
+  x->add_option("--domain", x_domain)->check(CLI::Range(200, 230));
 
   int cpu_iterations = 200000;
   std::string cpu_scenario = lat.scenario;
@@ -1587,6 +1940,8 @@ int main(int argc, char** argv) {
       return RunLatency(lat);
     }
     if (t->parsed()) return RunThroughput(thr);
+    if (xc->parsed()) return RunExchangeChild(xchild);
+    if (x->parsed()) return RunBareExchange(x_scenario, x_steps, x_domain);
     if (u->parsed()) return RunCpu(cpu_scenario, cpu_iterations);
   } catch (const std::exception& e) {
     std::cerr << "dds_bench: " << e.what() << "\n";

@@ -12,7 +12,7 @@
 #      shared memory and UDP on loopback, lock-step and real-time state QoS;
 #   4. dds_bench throughput: `mocam run --mode lockstep` of paper scenario 1 (whole run) and of
 #      eight-robots-obstacles (t_max cut to MOCAM_BENCH_E8_TMAX scenario seconds), each between
-#      two bare round-trip measurements;
+#      two bare round-trip measurements and followed by the bare lock-step exchange of its robots;
 #   5. scale: tests/bench/scale.sh, N robot processes in real time (scale_bench; about 30 minutes
 #      with its defaults; its MOCAM_SCALE_* variables choose the grid, docs/PERFORMANCE.md
 #      "Scale on one host"). Its multicast and discovery-server rows need root.
@@ -185,6 +185,11 @@ for name in ("paper-scenario-1", "eight-robots-obstacles"):
     row("lock-step (steps/s)", "  same vs min(that, CPU bound)", "%.0f" % th["steps_per_s"],
         "%.0f" % th["bound_steps_per_s"], "%.1f%%" % (100 * th["share_of_bound"]),
         ">= 70%%: %s" % ("met" if th["share_of_bound"] >= 0.7 else "NOT met"))
+    x = th.get("bare_exchange")
+    if x:
+        row("lock-step (steps/s)", "  same vs bare exchange (same robots, peers, watchers, QoS)",
+            "%.0f" % th["steps_per_s"], "%.0f" % x["steps_per_s"], "%.1f%%" % (100 * x["share"]),
+            "")
 import glob
 scale = [json.load(open(p)) for p in sorted(glob.glob(os.path.join(out, "scale", "*.json")))]
 for r in scale:
