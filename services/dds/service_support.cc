@@ -84,10 +84,17 @@ std::vector<std::string> RobotIds(const core::Scenario& scenario) {
   return ids;
 }
 
+// RobotIndex and ToWire run for every sample received and published: they read the scenario's
+// ids in place rather than build RobotIds' vector of copies.
 int RobotIndex(const core::Scenario& scenario, const std::string& id) {
-  const std::vector<std::string> ids = RobotIds(scenario);
-  for (std::size_t i = 0; i < ids.size(); ++i) {
-    if (ids[i] == id) return static_cast<int>(i);
+  int i = 0;
+  for (const auto& s : scenario.shadowees) {
+    if (s.id == id) return i;
+    ++i;
+  }
+  for (const auto& s : scenario.shadowers) {
+    if (s.id == id) return i;
+    ++i;
   }
   return -1;
 }
@@ -96,7 +103,8 @@ dds::RobotStateSample ToWire(const core::Scenario& scenario, const runtime::Robo
                              bool lockstep) {
   dds::RobotStateSample w;
   const bool shadower = sample.robot >= scenario.num_shadowees();
-  w.robot_id = RobotIds(scenario)[U(sample.robot)];
+  w.robot_id = shadower ? scenario.shadowers[U(sample.robot - scenario.num_shadowees())].id
+                        : scenario.shadowees[U(sample.robot)].id;
   w.role = shadower ? dds::RobotRole::kShadower : dds::RobotRole::kShadowee;
   w.step = sample.step;
   w.stage = lockstep ? static_cast<std::uint8_t>(sample.stage) : dds::kStageCommitted;

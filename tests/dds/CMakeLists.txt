@@ -24,6 +24,9 @@ foreach(name participant_test pubsub_test)
   mocam_add_test(${name} SOURCES ${name}.cc LIBS mocam_dds_test_support LABELS dds)
 endforeach()
 
+# The services' robot ids and wire form (services/dds/service_support.h), no participant.
+mocam_add_test(robot_ids_test SOURCES robot_ids_test.cc LIBS mocam_services LABELS unit)
+
 # The services' state readers and writers (services/dds/service_support.h).
 mocam_add_test(state_topics_test SOURCES state_topics_test.cc
                LIBS mocam_dds_test_support mocam_services LABELS dds)
