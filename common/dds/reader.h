@@ -56,6 +56,12 @@ struct SampleMeta {
 inline SampleOrigin ToOrigin(const SampleMeta& meta, std::string topic_robot_id) {
   return SampleOrigin{std::move(topic_robot_id), meta.sender, meta.writer, meta.received};
 }
+/// As above, taking the sender's name from `meta` instead of copying it: a participant name is
+/// longer than std::string keeps inline, so each copy is a heap allocation on the per-sample path.
+inline SampleOrigin ToOrigin(SampleMeta&& meta, std::string topic_robot_id) {
+  return SampleOrigin{std::move(topic_robot_id), std::move(meta.sender), meta.writer,
+                      meta.received};
+}
 
 template <typename Msg>
 class Reader {
@@ -67,8 +73,9 @@ class Reader {
 
   /// Events, called on Fast DDS threads (must not block long, must not destroy the Reader).
   struct Callbacks {
-    /// If set, every valid sample is taken by the listener and passed here.
-    std::function<void(const Msg&, const SampleMeta&)> on_sample;
+    /// If set, every valid sample is taken by the listener and passed here. The callback may
+    /// move from both (the next take overwrites every field), e.g. to queue them without a copy.
+    std::function<void(Msg&, SampleMeta&)> on_sample;
     std::function<void(const eprosima::fastdds::dds::SubscriptionMatchedStatus&)> on_matched;
     /// `writer` is the writer whose liveliness changed (last_publication_handle); a positive
     /// not_alive_count_change means it was lost (see also on_writer_lost).

@@ -132,7 +132,9 @@ class Agent {
       const dds::RobotStateSample wire = dds::FromMessage(a->data);
       // Each topic of a robot (state, stage) has its own writer, hence its own source.
       dds::StateFilter& filter = a->stage_topic ? stage_filter_ : filter_;
-      const dds::Admission verdict = filter.Admit(wire, dds::ToOrigin(a->meta, a->topic_robot_id));
+      // The sender's name moves into the origin (not needed after admission).
+      const dds::Admission verdict =
+          filter.Admit(wire, dds::ToOrigin(std::move(a->meta), a->topic_robot_id));
       if (!verdict.accepted()) {
         NoteRejection(*verdict.rejected, a->topic_robot_id, a->stage_topic);
         return true;

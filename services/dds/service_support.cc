@@ -265,9 +265,8 @@ dds::Reader<msg::RobotState>::Callbacks StateReaders::ReaderCallbacks(const std:
                                                                       const StateSink& arrivals,
                                                                       const StateSink& losses) {
   dds::Reader<msg::RobotState>::Callbacks callbacks;
-  callbacks.on_sample = [arrivals, id, stage_topic](const msg::RobotState& data,
-                                                    const dds::SampleMeta& meta) {
-    arrivals(StateArrival{data, meta, id, stage_topic});
+  callbacks.on_sample = [arrivals, id, stage_topic](msg::RobotState& data, dds::SampleMeta& meta) {
+    arrivals(StateArrival{data, std::move(meta), id, stage_topic});  // no copy of the sender
   };
   // Counted over every writer of the topic, bad ones included (a flood overruns its own
   // writer's history); logged at 1, 10, 100 and every 1000 so a flood cannot flood the log.

@@ -548,10 +548,11 @@ int RunMocamChild(const ChildOptions& o, const core::Scenario& scenario, ChildRe
     };
     // One state arrival as the agent service handles it; returns the sequence number of an
     // admitted sample, 0 otherwise.
-    const auto handle_state = [&](const msg::RobotState& data, const dds::SampleMeta& meta,
+    const auto handle_state = [&](const msg::RobotState& data, dds::SampleMeta& meta,
                                   const std::string& topic_robot_id) -> std::uint64_t {
       const dds::RobotStateSample wire = dds::FromMessage(data);
-      const dds::Admission verdict = filter.Admit(wire, dds::ToOrigin(meta, topic_robot_id));
+      const dds::Admission verdict =
+          filter.Admit(wire, dds::ToOrigin(std::move(meta), topic_robot_id));
       if (!verdict.accepted()) {
         ++result->rejected;
         return 0;
@@ -1469,7 +1470,7 @@ int RunCpu(const std::string& scenario_file, int iterations) {
     const dds::RobotStateSample wire = dds::FromMessage(arrival.data);
     const std::int64_t c = NowNs();
     const dds::Admission verdict =
-        filter.Admit(wire, dds::ToOrigin(arrival.meta, arrival.topic_robot_id));
+        filter.Admit(wire, dds::ToOrigin(std::move(arrival.meta), arrival.topic_robot_id));
     const std::int64_t d = NowNs();
     latest = services::FromWire(wire, services::RobotIndex(scenario, wire.robot_id));
     const std::int64_t e = NowNs();
