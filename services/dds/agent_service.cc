@@ -51,7 +51,7 @@ class Agent {
     // Samples are handled on the Fast DDS thread that received them (OnArrival): a lock-step
     // agent computes and publishes its next stage there, without waking its own thread.
     readers_ = std::make_unique<StateReaders>(
-        participant, scenario_, peers_, qos_, [this](InboxEvent e) { OnArrival(std::move(e)); },
+        participant, scenario_, peers_, qos_, [this](InboxEvent&& e) { OnArrival(e); },
         [inbox](InboxEvent e) { inbox->Push(std::move(e)); }, /*stages=*/lockstep_);
     dds::Reader<msg::RobotState>::Callbacks resume;
     resume.on_sample = [inbox](const msg::RobotState& data, const dds::SampleMeta& meta) {
@@ -108,7 +108,7 @@ class Agent {
   /// A peer's sample or stage point, on the Fast DDS thread that received it. Once a lock-step
   /// run is under way it also takes every step the sample completes and publishes it, so a
   /// stage costs one hand-off between processes and none inside one (docs/PERFORMANCE.md).
-  void OnArrival(InboxEvent event) {
+  void OnArrival(InboxEvent& event) {
     std::lock_guard<std::mutex> lock(mutex_);
     Handle(event);
     if (advancing_) Advance();

@@ -173,8 +173,10 @@ class Inbox {
 };
 
 /// Where the events of state readers go. Called on Fast DDS threads, possibly on several at
-/// once, with a StateArrival or a WriterLost; it must not destroy the readers.
-using StateSink = std::function<void(InboxEvent event)>;
+/// once, with a StateArrival or a WriterLost; it must not destroy the readers. The event is
+/// passed by reference, not by value: each move of a StateArrival copies its msg::RobotState
+/// (bounded strings are arrays), and a by-value sink that hands the event on makes several.
+using StateSink = std::function<void(InboxEvent&& event)>;
 
 /// Readers of the state topics of `robots` and, with `stages` (a lock-step agent), of their
 /// stage topics (dds::RobotStageTopic), each feeding `inbox`, or `arrivals` and `losses`.

@@ -585,7 +585,7 @@ int RunMocamChild(const ChildOptions& o, const core::Scenario& scenario, ChildRe
     if (in_callback) {
       result->t1.assign(U(n + 1), 0);
       result->tk.assign(U(n + 1), 0);
-      arrivals = [&](services::InboxEvent e) {
+      arrivals = [&](services::InboxEvent&& e) {
         std::lock_guard<std::mutex> lock(callback_mutex);
         const std::uint64_t seq = handle(e);
         if (seq == 0) return;
