@@ -21,8 +21,8 @@ TEST(RobotIdsTest, IndexAndWireIdFollowRobotIdsOrder) {
     sample.robot = i;
     const dds::RobotStateSample wire = ToWire(scenario, sample, false);
     EXPECT_EQ(wire.robot_id, ids[static_cast<std::size_t>(i)]);
-    EXPECT_EQ(wire.role, i < scenario.num_shadowees() ? dds::RobotRole::kShadowee
-                                                      : dds::RobotRole::kShadower);
+    EXPECT_EQ(wire.role,
+              i < scenario.num_shadowees() ? dds::RobotRole::kShadowee : dds::RobotRole::kShadower);
   }
   EXPECT_EQ(RobotIndex(scenario, "prey_5"), -1);
   EXPECT_EQ(RobotIndex(scenario, ""), -1);
