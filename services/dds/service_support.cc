@@ -84,10 +84,17 @@ std::vector<std::string> RobotIds(const core::Scenario& scenario) {
   return ids;
 }
 
+// RobotIndex and ToWire run for every sample received and published: they read the scenario's
+// ids in place rather than build RobotIds' vector of copies.
 int RobotIndex(const core::Scenario& scenario, const std::string& id) {
-  const std::vector<std::string> ids = RobotIds(scenario);
-  for (std::size_t i = 0; i < ids.size(); ++i) {
-    if (ids[i] == id) return static_cast<int>(i);
+  int i = 0;
+  for (const auto& s : scenario.shadowees) {
+    if (s.id == id) return i;
+    ++i;
+  }
+  for (const auto& s : scenario.shadowers) {
+    if (s.id == id) return i;
+    ++i;
   }
   return -1;
 }
@@ -96,7 +103,8 @@ dds::RobotStateSample ToWire(const core::Scenario& scenario, const runtime::Robo
                              bool lockstep) {
   dds::RobotStateSample w;
   const bool shadower = sample.robot >= scenario.num_shadowees();
-  w.robot_id = RobotIds(scenario)[U(sample.robot)];
+  w.robot_id = shadower ? scenario.shadowers[U(sample.robot - scenario.num_shadowees())].id
+                        : scenario.shadowees[U(sample.robot)].id;
   w.role = shadower ? dds::RobotRole::kShadower : dds::RobotRole::kShadowee;
   w.step = sample.step;
   w.stage = lockstep ? static_cast<std::uint8_t>(sample.stage) : dds::kStageCommitted;
@@ -257,9 +265,8 @@ dds::Reader<msg::RobotState>::Callbacks StateReaders::ReaderCallbacks(const std:
                                                                       const StateSink& arrivals,
                                                                       const StateSink& losses) {
   dds::Reader<msg::RobotState>::Callbacks callbacks;
-  callbacks.on_sample = [arrivals, id, stage_topic](const msg::RobotState& data,
-                                                    const dds::SampleMeta& meta) {
-    arrivals(StateArrival{data, meta, id, stage_topic});
+  callbacks.on_sample = [arrivals, id, stage_topic](msg::RobotState& data, dds::SampleMeta& meta) {
+    arrivals(StateArrival{data, std::move(meta), id, stage_topic});  // no copy of the sender
   };
   // Counted over every writer of the topic, bad ones included (a flood overruns its own
   // writer's history); logged at 1, 10, 100 and every 1000 so a flood cannot flood the log.
