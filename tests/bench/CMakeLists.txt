@@ -15,6 +15,20 @@ if(TARGET mocam_services)
                         CLI11::CLI11 nlohmann_json::nlohmann_json mocam_warnings)
   target_compile_definitions(dds_bench PRIVATE MOCAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   set_target_properties(dds_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/bench)
+  # Not benchmarks but networked tests of what the benchmarks stand on: the bare lock-step
+  # exchange must complete (every sample of every stage delivered, loopback only). With its
+  # robots writing from their main thread while Fast DDS's threads receive, the generated type
+  # support's getKey (not thread-safe) made it fail in 6 of 6 runs (a rejected sample or a write
+  # failing with TIMEOUT); with dds::KeySafeType it completes. Domain 214: no other test's
+  # (docs/DDS.md).
+  add_test(NAME bench.exchange_paper1_main_thread_writes
+           COMMAND dds_bench exchange --main-thread-writes --steps 2000 --domain 214
+                   --scenario ${PROJECT_SOURCE_DIR}/deploy/scenarios/paper-scenario-1.yaml)
+  add_test(NAME bench.exchange_eight_robots
+           COMMAND dds_bench exchange --steps 200 --domain 214
+                   --scenario ${PROJECT_SOURCE_DIR}/deploy/scenarios/eight-robots-obstacles.yaml)
+  set_tests_properties(bench.exchange_paper1_main_thread_writes bench.exchange_eight_robots
+                       PROPERTIES LABELS dds RUN_SERIAL TRUE TIMEOUT 180)
 endif()
 
 # scale_bench: N robot processes of `mocam run --mode realtime` on one host: missed control

@@ -7,6 +7,9 @@
 //   dds_bench throughput  lock-step steps per second of `mocam run` against the bound that the
 //                         bare round trip, measured before and after the run, sets (and a CPU
 //                         bound from the bare CPU cost per delivered sample);
+//   dds_bench exchange    the bare lock-step exchange of a scenario's robots: what Fast DDS
+//                         alone achieves with the samples, readers and QoS of a lock-step run
+//                         (throughput also runs it after each run);
 //   dds_bench cpu         mocam's own per-sample code at robot B, on one thread, without DDS.
 //
 // Paths of the latency benchmark: bare (B echoes in the listener), mocam (below), handoff
@@ -304,8 +307,8 @@ class BareReaderListener : public fdds::DataReaderListener {
  public:
   std::function<void(msg::RobotState&)> on_sample;
   std::atomic<int> matched{0};
-  // The sample is local, as in dds::Reader: Fast DDS can call this on two of its threads at
-  // once (a sample and a repair), and a shared buffer then loses one of them.
+  // The sample is local, as in dds::Reader: every transport receives on a thread of its own,
+  // and nothing in Fast DDS promises that one reader's listener never runs on two at once.
   void on_data_available(fdds::DataReader* reader) override {
     msg::RobotState sample;
     fdds::SampleInfo info;
@@ -1169,6 +1172,7 @@ struct ExchangeChildOptions {
   std::string scenario;
   std::string out;  // result JSON; `out`.ready once matched
   std::string go;   // starts once this file exists
+  bool main_thread_writes = false;  // the main thread writes (woken per stage), not the listener
 };
 
 int RunExchangeChild(const ExchangeChildOptions& o) {
@@ -1254,6 +1258,11 @@ int RunExchangeChild(const ExchangeChildOptions& o) {
     if (watcher) return received >= robots * o.steps;
     return write_failed || (next == stages && have[U(stages - 1)] >= need);
   };
+  // main_thread_writes: the main thread writes each stage once it may (under mutex).
+  const auto main_may_write = [&] {
+    return o.main_thread_writes && !watcher && !write_failed && next < stages &&
+           (next == 0 || have[U(next - 1)] >= need);
+  };
   std::deque<BareReaderListener> listeners;
   std::vector<fdds::DataReader*> readers;
   for (int r : peers) {
@@ -1267,10 +1276,10 @@ int RunExchangeChild(const ExchangeChildOptions& o) {
           std::lock_guard<std::mutex> lock(mutex);
           ++received;
           if (g < have.size()) ++have[g];
-          if (started && !watcher) advance();
-          finished = done();
+          if (started && !watcher && !o.main_thread_writes) advance();
+          finished = done() || (started && main_may_write());
         }
-        if (finished) cv.notify_one();  // wakes the main thread once, not per sample
+        if (finished) cv.notify_one();  // wakes the main thread when it has something to do
       };
       const std::string name =
           stage_topic ? dds::RobotStageTopic(ids[U(r)]) : dds::RobotStateTopic(ids[U(r)]);
@@ -1320,6 +1329,10 @@ int RunExchangeChild(const ExchangeChildOptions& o) {
     if (!watcher) advance();
     // Fails after kAnswerTimeout without progress.
     for (int progress = -1; !done() && status == 0;) {
+      if (main_may_write()) {
+        advance();
+        continue;
+      }
       const int now = watcher ? received : next;
       if (now == progress) {
         if (watcher) {
@@ -1342,7 +1355,7 @@ int RunExchangeChild(const ExchangeChildOptions& o) {
         break;
       }
       progress = now;
-      cv.wait_for(lock, kAnswerTimeout, done);
+      cv.wait_for(lock, kAnswerTimeout, [&] { return done() || main_may_write(); });
     }
     if (write_failed) status = 3;
     lock.unlock();
@@ -1373,7 +1386,8 @@ struct ExchangeResult {
 };
 
 // Runs the bare exchange of `scenario_file`'s robots for `steps` steps on `domain`.
-ExchangeResult RunExchange(Driver& d, const std::string& scenario_file, int steps, int domain) {
+ExchangeResult RunExchange(Driver& d, const std::string& scenario_file, int steps, int domain,
+                           bool main_thread_writes = false) {
   const core::Scenario scenario = core::LoadScenarioFile(scenario_file);
   const int robots = scenario.num_shadowees() + scenario.num_shadowers();
   ExchangeResult r;
@@ -1385,9 +1399,15 @@ ExchangeResult RunExchange(Driver& d, const std::string& scenario_file, int step
   for (int i = 0; i < r.processes; ++i) {
     std::remove(out(i).c_str());
     std::remove((out(i) + ".ready").c_str());
-    pids.push_back(d.Spawn({d.self, "exchange-child", "--index", std::to_string(i), "--domain",
-                            std::to_string(domain), "--steps", std::to_string(steps), "--scenario",
-                            scenario_file, "--out", out(i), "--go", go}));
+    std::vector<std::string> args = {d.self,       "exchange-child",
+                                     "--index",    std::to_string(i),
+                                     "--domain",   std::to_string(domain),
+                                     "--steps",    std::to_string(steps),
+                                     "--scenario", scenario_file,
+                                     "--out",      out(i),
+                                     "--go",       go};
+    if (main_thread_writes) args.push_back("--main-thread-writes");
+    pids.push_back(d.Spawn(args));
   }
   const bool ready = WaitUntil(
       [&] {
@@ -1436,10 +1456,11 @@ ExchangeResult RunExchange(Driver& d, const std::string& scenario_file, int step
 }
 
 // `dds_bench exchange`: the bare exchange alone.
-int RunBareExchange(const std::string& scenario_file, int steps, int domain) {
+int RunBareExchange(const std::string& scenario_file, int steps, int domain,
+                    bool main_thread_writes) {
   Driver d = MakeDriver(scenario_file);
   const std::uint64_t eth0 = ReadCounter("eth0", "tx_packets");
-  const ExchangeResult r = RunExchange(d, scenario_file, steps, domain);
+  const ExchangeResult r = RunExchange(d, scenario_file, steps, domain, main_thread_writes);
   RemoveWorkdir(d);
   if (!r.ok) {
     std::printf("bare exchange: FAILED\n");
@@ -1917,14 +1938,19 @@ int main(int argc, char** argv) {
   xc->add_option("--scenario", xchild.scenario)->required();
   xc->add_option("--out", xchild.out)->required();
   xc->add_option("--go", xchild.go)->required();
+  xc->add_flag("--main-thread-writes", xchild.main_thread_writes);
 
   std::string x_scenario = lat.scenario;
   int x_steps = 2000, x_domain = 213;
+  bool x_main_thread_writes = false;
   CLI::App* x = app.add_subcommand(
       "exchange", "bare Fast DDS lock-step exchange of a scenario's robots, steps/s");
   x->add_option("--scenario", x_scenario);
   x->add_option("--steps", x_steps)->check(CLI::PositiveNumber);
   x->add_option("--domain", x_domain)->check(CLI::Range(200, 230));
+  x->add_flag("--main-thread-writes", x_main_thread_writes,
+              "robots write from their main thread, woken per stage, instead of on the Fast DDS "
+              "thread that completed the stage (a test of concurrent key computation)");
 
   int cpu_iterations = 200000;
   std::string cpu_scenario = lat.scenario;
@@ -1942,7 +1968,7 @@ int main(int argc, char** argv) {
     }
     if (t->parsed()) return RunThroughput(thr);
     if (xc->parsed()) return RunExchangeChild(xchild);
-    if (x->parsed()) return RunBareExchange(x_scenario, x_steps, x_domain);
+    if (x->parsed()) return RunBareExchange(x_scenario, x_steps, x_domain, x_main_thread_writes);
     if (u->parsed()) return RunCpu(cpu_scenario, cpu_iterations);
   } catch (const std::exception& e) {
     std::cerr << "dds_bench: " << e.what() << "\n";
