@@ -34,7 +34,7 @@ class Agent {
       : run_(std::move(run)),
         scenario_(run_.scenario),
         robot_(robot),
-        id_(RobotIds(scenario_)[U(robot)]),
+        id_(RobotId(scenario_, robot)),
         lockstep_(run_.run.mode == dds::RunMode::kLockstep),
         L_(scenario_),
         qos_(StateQosForRun(run_.run, StateReaderUse::kControl)),
@@ -335,7 +335,7 @@ class Agent {
               << run_.run.stale_timeout.count() << " ms";
         } else {
           const int peer = lockstep_agent_->waiting_for();
-          why << "waiting for " << (peer >= 0 ? RobotIds(scenario_)[U(peer)] : "?") << " at step "
+          why << "waiting for " << (peer >= 0 ? RobotId(scenario_, peer) : "?") << " at step "
               << lockstep_agent_->step() << " stage " << lockstep_agent_->stage()
               << " for more than " << run_.run.stale_timeout.count() << " ms (holding its samples "
               << (peer >= 0 ? lockstep_agent_->HeldKeys(peer) : "") << "; last received:";
@@ -407,7 +407,7 @@ class Agent {
             if (it == latest_.end()) return std::nullopt;
             const double age_s = std::chrono::duration<double>(now - it->second.received).count();
             // Fresh by age but stale to the filter: its writer was lost (process killed).
-            if (age_s <= stale_s && filter_.IsStale(RobotIds(scenario_)[U(peer)], now)) {
+            if (age_s <= stale_s && filter_.IsStale(RobotId(scenario_, peer), now)) {
               return std::nullopt;
             }
             return runtime::PeerState{it->second.sample, age_s};

@@ -121,7 +121,7 @@ class Recorder {
         if (end && !finished_ && Clock::now() - end_seen > std::chrono::seconds(10)) {
           std::string missing;
           for (int i : observer_.steps().MissingRobots()) {
-            missing += " " + RobotIds(scenario_)[static_cast<std::size_t>(i)];
+            missing += " " + RobotId(scenario_, i);
           }
           Log("error: the run ended but step " + std::to_string(observer_.steps().pending_step()) +
               " never completed (missing:" + missing + ")");

@@ -84,8 +84,14 @@ std::vector<std::string> RobotIds(const core::Scenario& scenario) {
   return ids;
 }
 
-// RobotIndex and ToWire run for every sample received and published: they read the scenario's
-// ids in place rather than build RobotIds' vector of copies.
+const std::string& RobotId(const core::Scenario& scenario, int robot) {
+  const int shadowees = scenario.num_shadowees();
+  return robot < shadowees ? scenario.shadowees[U(robot)].id
+                           : scenario.shadowers[U(robot - shadowees)].id;
+}
+
+// RobotIndex runs for every sample received: it reads the scenario's ids in place rather than
+// build RobotIds' vector of copies.
 int RobotIndex(const core::Scenario& scenario, const std::string& id) {
   int i = 0;
   for (const auto& s : scenario.shadowees) {
@@ -103,8 +109,7 @@ dds::RobotStateSample ToWire(const core::Scenario& scenario, const runtime::Robo
                              bool lockstep) {
   dds::RobotStateSample w;
   const bool shadower = sample.robot >= scenario.num_shadowees();
-  w.robot_id = shadower ? scenario.shadowers[U(sample.robot - scenario.num_shadowees())].id
-                        : scenario.shadowees[U(sample.robot)].id;
+  w.robot_id = RobotId(scenario, sample.robot);
   w.role = shadower ? dds::RobotRole::kShadower : dds::RobotRole::kShadowee;
   w.step = sample.step;
   w.stage = lockstep ? static_cast<std::uint8_t>(sample.stage) : dds::kStageCommitted;
@@ -138,12 +143,11 @@ StateWriter::StateWriter(std::shared_ptr<dds::Participant> participant,
       run_id_(run_id),
       lockstep_(lockstep),
       incarnation_(dds::RandomIncarnation()),
-      writer_(participant,
-              topic.empty() ? dds::RobotStateTopic(RobotIds(scenario)[U(robot)]) : topic,
+      writer_(participant, topic.empty() ? dds::RobotStateTopic(RobotId(scenario, robot)) : topic,
               qos.writer) {
   if (lockstep && topic.empty()) {
     stage_writer_ = std::make_unique<dds::Writer<msg::RobotState>>(
-        std::move(participant), dds::RobotStageTopic(RobotIds(scenario)[U(robot)]), qos.writer);
+        std::move(participant), dds::RobotStageTopic(RobotId(scenario, robot)), qos.writer);
   }
 }
 

@@ -60,6 +60,9 @@ std::int64_t NowUnixNs();
 
 /// Robot ids in index order (shadowees, then shadowers).
 std::vector<std::string> RobotIds(const core::Scenario& scenario);
+/// Id of robot `robot` in that order, read in place (no vector of copies: it is on the
+/// per-sample and per-period paths). `robot` must be in [0, num_robots).
+const std::string& RobotId(const core::Scenario& scenario, int robot);
 /// Index of robot `id`, or −1.
 int RobotIndex(const core::Scenario& scenario, const std::string& id);
 

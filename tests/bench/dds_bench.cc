@@ -1183,18 +1183,15 @@ int RunExchangeChild(const ExchangeChildOptions& o) {
   const bool watcher = o.index >= robots;
   const core::LyapunovFunction L(scenario);
   std::vector<int> peers;
-  int state_readers = 2, stage_readers = 0;  // of this robot's writers: watchers, peers
+  int read_by = 0;  // robots that read this one: its stage topic's readers (state topic: + 2)
   if (watcher) {
     for (int r = 0; r < robots; ++r) peers.push_back(r);
   } else {
     peers = runtime::LockstepPeers(L, o.index);
     for (int r = 0; r < robots; ++r) {
-      const std::vector<int> of_r =
-          r == o.index ? std::vector<int>{} : runtime::LockstepPeers(L, r);
-      if (std::find(of_r.begin(), of_r.end(), o.index) != of_r.end()) {
-        ++state_readers;
-        ++stage_readers;
-      }
+      if (r == o.index) continue;
+      const std::vector<int> of_r = runtime::LockstepPeers(L, r);
+      if (std::find(of_r.begin(), of_r.end(), o.index) != of_r.end()) ++read_by;
     }
   }
   const fdds::DomainParticipantQos pqos =
@@ -1302,7 +1299,7 @@ int RunExchangeChild(const ExchangeChildOptions& o) {
   const bool matched = WaitUntil(
       [&] {
         if (!watcher &&
-            (state_wl.matched.load() < state_readers || stage_wl.matched.load() < stage_readers)) {
+            (state_wl.matched.load() < read_by + 2 || stage_wl.matched.load() < read_by)) {
           return false;
         }
         for (const auto& l : listeners) {

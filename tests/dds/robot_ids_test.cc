@@ -1,6 +1,6 @@
-// Robot ids and indices as the services map them (services/dds/service_support.h): RobotIndex
-// and ToWire read the scenario in place, and must agree with RobotIds' order (shadowees, then
-// shadowers) for every robot.
+// Robot ids and indices as the services map them (services/dds/service_support.h): RobotIndex,
+// RobotId (through ToWire) read the scenario in place, and must agree with RobotIds' order
+// (shadowees, then shadowers) for every robot.
 
 #include <gtest/gtest.h>
 
@@ -12,7 +12,7 @@ namespace {
 
 TEST(RobotIdsTest, IndexAndWireIdFollowRobotIdsOrder) {
   const core::Scenario scenario =
-      core::LoadScenarioFile("deploy/scenarios/eight-robots-obstacles.yaml");
+      core::LoadScenarioFile(MOCAM_SOURCE_DIR "/deploy/scenarios/eight-robots-obstacles.yaml");
   const std::vector<std::string> ids = RobotIds(scenario);
   ASSERT_EQ(ids.size(), 8u);
   for (int i = 0; i < static_cast<int>(ids.size()); ++i) {
