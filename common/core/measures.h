@@ -36,6 +36,13 @@ struct InstantMeasures {
 /// Measures of the state with robot positions z.
 InstantMeasures Measure(const LyapunovFunction& L, const std::vector<Vec2>& z);
 
+/// The largest commanded motion of one robot over a run: for a holonomic robot its true speed
+/// |ż|, for a unicycle its forward speed |v| and turn rate |ω|.
+struct CommandedPeak {
+  double speed = 0.0;               ///< m/s
+  std::optional<double> turn_rate;  ///< rad/s; unicycle only
+};
+
 /// Everything summary.json reports of a run.
 struct RunSummary {
   bool converged = false;  ///< converged at t_end
@@ -52,6 +59,8 @@ struct RunSummary {
   std::vector<std::optional<double>> arrival_time;  ///< per shadowee, s; absent if never
   std::vector<std::optional<double>> capture_time;  ///< per shadower, s; absent if never
   std::size_t instants = 0;                         ///< how many instants were measured
+  /// Per robot: the largest commanded motion seen, against its limits (docs/MATH.md E, F).
+  std::vector<CommandedPeak> commanded_peak;
 };
 
 /// Accumulates RunSummary over the instants of a run, in time order.

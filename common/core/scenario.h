@@ -35,6 +35,24 @@ struct Gains {
   Vec2 delta{10.0, 10.0};
 };
 
+/// How a robot moves (docs/MATH.md F).
+enum class Kinematics {
+  kHolonomic,  ///< a point that moves in any direction: the law's velocity is its velocity
+  kUnicycle,   ///< a differential drive: the law drives its control point z = (x, y) + ℓ e(ψ)
+};
+
+/// The body of a differential-drive robot (docs/MATH.md F): pose (x, y, ψ), forward speed v and
+/// turn rate ω, and the control point z at the look-ahead ℓ in front of its wheel axle. The
+/// robot's position in L is z; ψ is internal state that does not enter L. Its forward speed
+/// limit is the robot's `max_speed`.
+struct UnicycleBody {
+  double look_ahead = 0.1;              ///< ℓ > 0, m
+  std::optional<double> max_turn_rate;  ///< ω_max > 0, rad/s; absent: none
+  /// ψ(0), rad. Absent: the direction of the control point's velocity (6) at x(0) before any
+  /// speed limit (InitialHeading in state.h).
+  std::optional<double> heading;
+};
+
 /// A prey robot, moving freely in the plane.
 struct Shadowee {
   std::string id;
@@ -42,8 +60,12 @@ struct Shadowee {
   Vec2 target{0.0, 0.0};            ///< τ_k = (p1, p2), centre of the target disk, m
   double target_radius = 0.5;       ///< r_t, m; arrival is |p_k − τ_k| ≤ r_t
   Gains gains;
-  double safety_radius = 0.0;       ///< d ≥ 0, m; 0 is a point mass
-  std::optional<double> max_speed;  ///< |v| limit, m/s, applied by uniform scaling
+  double safety_radius = 0.0;  ///< d ≥ 0, m; 0 is a point mass (≥ look_ahead if unicycle)
+  /// Limit of the robot's true speed, m/s: |ṗ_k| for a holonomic robot, the forward speed |v|
+  /// for a unicycle (docs/MATH.md E, F); applied by per-robot uniform scaling.
+  std::optional<double> max_speed;
+  Kinematics kinematics = Kinematics::kHolonomic;
+  UnicycleBody unicycle;  ///< read when kinematics is kUnicycle
 };
 
 /// A predator robot constrained to the ray from its focal point (its camouflage constraint line).
@@ -54,8 +76,12 @@ struct Shadower {
   double initial_r = 0.0;      ///< r_j(0) > 0, m
   double initial_theta = 0.0;  ///< θ_j(0), rad; equals the bearing of σ(j) from f_j (on the CCL)
   Gains gains;
-  double safety_radius = 0.0;       ///< d ≥ 0, m
-  std::optional<double> max_speed;  ///< |v| limit, m/s, applied by uniform scaling
+  double safety_radius = 0.0;  ///< d ≥ 0, m (≥ look_ahead if unicycle)
+  /// Limit of the robot's true speed, m/s: |q̇_j| = |ṙ_j e + r_j θ̇_j e⊥|, tangential part
+  /// included, for a holonomic robot; the forward speed |v| for a unicycle (docs/MATH.md E, F).
+  std::optional<double> max_speed;
+  Kinematics kinematics = Kinematics::kHolonomic;
+  UnicycleBody unicycle;  ///< read when kinematics is kUnicycle
 };
 
 /// A fixed disk obstacle FO_l.

@@ -47,7 +47,13 @@ struct TraceRow {
   StateVector x;               ///< the state of (1)
   std::vector<Vec2> position;  ///< z_i, m, world
   std::vector<Vec2> velocity;  ///< world velocity of each robot, m/s (kinematics.h)
-  std::vector<Vec2> input;     ///< u_i of (6), m/s
+  std::vector<Vec2> input;     ///< u_i of (6) after its speed-limit scale, m/s
+  /// Per robot, read for unicycles only (docs/MATH.md F): heading ψ (rad), forward speed
+  /// v = ż · e(ψ) (m/s) and turn rate ω = ż · e⊥(ψ) / ℓ (rad/s) that move its control point at
+  /// `velocity`. Zero for a holonomic robot.
+  std::vector<double> heading;
+  std::vector<double> forward_speed;
+  std::vector<double> turn_rate;
   double L = 0.0;              ///< L(x)
   double L_dot = 0.0;          ///< L̇ = Σ w·u (= −Σ δ|u|² without speed limits)
 };

@@ -2,6 +2,29 @@
 
 namespace mocam::core {
 
+StateLayout::StateLayout(const Scenario& scenario)
+    : StateLayout(scenario.num_shadowees(), scenario.num_shadowers()) {
+  for (int i = 0; i < num_robots(); ++i) {
+    if (BodyOf(scenario, i).kinematics == Kinematics::kUnicycle)
+      heading_slot_[Idx(i)] = num_unicycles_++;
+  }
+}
+
+RobotBody BodyOf(const Scenario& scenario, int robot) {
+  RobotBody body;
+  const auto fill = [&body](const auto& r) {
+    body.kinematics = r.kinematics;
+    body.max_speed = r.max_speed;
+    if (r.kinematics == Kinematics::kUnicycle) body.unicycle = &r.unicycle;
+  };
+  if (robot < scenario.num_shadowees()) {
+    fill(scenario.shadowees[Idx(robot)]);
+  } else {
+    fill(scenario.shadowers[Idx(robot - scenario.num_shadowees())]);
+  }
+  return body;
+}
+
 StateVector InitialState(const Scenario& scenario) {
   const StateLayout layout(scenario);
   StateVector x(layout.size());

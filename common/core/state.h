@@ -7,6 +7,7 @@
 /// each shadower's distance r_j from its focal point (m) and its angle θ_j (rad, counter-clockwise
 /// from the world x axis). With M = N = 1 this is the paper's x = (x, y, r, θ).
 
+#include <optional>
 #include <vector>
 
 #include "common/core/index.h"
@@ -17,25 +18,38 @@ namespace mocam::core {
 /// Flat state vector, the type the integrators work on.
 using StateVector = std::vector<double>;
 
-/// Index arithmetic of StateVector for M shadowees and N shadowers.
+/// Index arithmetic of StateVector for M shadowees and N shadowers, U of them unicycles.
+///
+/// x = (p_1, …, p_M, r_1, θ_1, …, r_N, θ_N, ψ_u1, …, ψ_uU): the headings ψ of the unicycle
+/// robots (docs/MATH.md F) follow, in robot order, so that a team without unicycles has the
+/// layout, and the arithmetic, of the paper's x.
 class StateLayout {
  public:
   StateLayout() = default;
+  /// A team of holonomic robots only.
   StateLayout(int num_shadowees, int num_shadowers)
-      : num_shadowees_(num_shadowees), num_shadowers_(num_shadowers) {}
-  explicit StateLayout(const Scenario& scenario)
-      : StateLayout(scenario.num_shadowees(), scenario.num_shadowers()) {}
+      : num_shadowees_(num_shadowees),
+        num_shadowers_(num_shadowers),
+        heading_slot_(Idx(num_shadowees + num_shadowers), -1) {}
+  explicit StateLayout(const Scenario& scenario);
 
   int num_shadowees() const { return num_shadowees_; }
   int num_shadowers() const { return num_shadowers_; }
   int num_robots() const { return num_shadowees_ + num_shadowers_; }
-  std::size_t size() const { return 2 * Idx(num_robots()); }
+  int num_unicycles() const { return num_unicycles_; }
+  std::size_t size() const { return 2 * Idx(num_robots()) + Idx(num_unicycles_); }
 
   /// Index of x_k; y_k follows it.
   std::size_t p(int k) const { return 2 * Idx(k); }
   /// Index of r_j; θ_j follows it.
   std::size_t r(int j) const { return 2 * Idx(num_shadowees_ + j); }
   std::size_t theta(int j) const { return r(j) + 1; }
+  /// Whether robot `robot` is a unicycle (has a heading in x).
+  bool is_unicycle(int robot) const { return heading_slot_[Idx(robot)] >= 0; }
+  /// Index of the heading ψ of unicycle robot `robot` (is_unicycle(robot) must hold).
+  std::size_t heading(int robot) const {
+    return 2 * Idx(num_robots()) + Idx(heading_slot_[Idx(robot)]);
+  }
 
   /// Robot index of shadower j (robots are numbered shadowees first).
   int shadower_robot(int j) const { return num_shadowees_ + j; }
@@ -44,7 +58,22 @@ class StateLayout {
  private:
   int num_shadowees_ = 0;
   int num_shadowers_ = 0;
+  int num_unicycles_ = 0;
+  std::vector<int> heading_slot_;  ///< per robot: its rank among the unicycles, or −1
 };
+
+/// The kinematics and limits of robot `robot` (shadowees first), whichever its role.
+struct RobotBody {
+  Kinematics kinematics = Kinematics::kHolonomic;
+  std::optional<double> max_speed;
+  const UnicycleBody* unicycle = nullptr;  ///< set for a unicycle
+};
+RobotBody BodyOf(const Scenario& scenario, int robot);
+
+/// ψ(0) of unicycle robot `robot`: its `heading` if given, else the direction of its control
+/// point's velocity at x(0) under (6) with every speed limit ignored (0 when that is zero).
+/// A pure function of the scenario, so every process of a run computes the same value.
+double InitialHeading(const Scenario& scenario, int robot);
 
 /// The scenario's initial state x(0).
 StateVector InitialState(const Scenario& scenario);

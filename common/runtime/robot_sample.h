@@ -22,6 +22,7 @@ struct RobotSample {
   Vec2 position{0, 0};  ///< z: p_k or q_j, m, world
   double r = 0.0;       ///< shadower: r_j, m
   double theta = 0.0;   ///< shadower: θ_j, rad
+  double heading = 0.0;  ///< unicycle: ψ, rad (docs/MATH.md F); 0 for a holonomic robot
   /// Lock-step: the robot's input u of (6) at its previous stage point (zero in the very first
   /// sample). Real time: the input applied over the last period. m/s, world.
   Vec2 input{0, 0};
