@@ -18,6 +18,7 @@
 /// its limits, which is at least the (1 − kTangentialShare) left.
 
 #include <optional>
+#include <vector>
 
 #include "common/core/scenario.h"
 
@@ -40,6 +41,10 @@ struct VelocityLimits {
 
 /// The limits of robot `robot` at heading `heading` (read for a unicycle only).
 VelocityLimits LimitsOf(const Scenario& scenario, int robot, double heading);
+
+/// The largest s ∈ [0, 1] with g(s u) ≤ bound (by homogeneity min(1, bound / g(u))); 1 when
+/// g(u) = 0. The pieces ShadoweeScale takes the minimum of, for callers that must not allocate.
+double ScaleWithin(const VelocityLimits& limits, const Vec2& u, double bound = 1.0);
 
 /// The scale s ∈ (0, 1] of a shadowee whose unscaled input is v: the largest with g_k(s v) ≤ 1
 /// and, for every chaser j with its tangential velocity per unit of the shadowee's scale
