@@ -1,12 +1,19 @@
 #include "common/core/controller.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "common/core/index.h"
+#include "common/core/speed_limits.h"
 
 namespace mocam::core {
 
 namespace {
+
+/// ψ of `robot` from x if it is a unicycle (its limits turn with it), else 0 (unread).
+double HeadingOf(const StateLayout& layout, int robot, const StateVector& x) {
+  return layout.is_unicycle(robot) ? x[layout.heading(robot)] : 0.0;
+}
 
 /// Positions of the robots in `robots` only; the others keep whatever they held.
 void PositionsOf(const Scenario& scenario, const StateLayout& layout,
@@ -31,19 +38,31 @@ Vec2 ApplySpeedLimit(const Vec2& u, const std::optional<double>& max_speed) {
 }
 
 ControlInput RobotInput(const LyapunovFunction& L, int robot, const StateVector& x,
-                        const std::vector<Vec2>& z, const std::vector<Vec2>& grad) {
+                        const std::vector<Vec2>& z, const std::vector<Vec2>& grad,
+                        const Vec2& u_chased) {
   const Scenario& scenario = L.scenario();
-  const StateLayout layout(scenario);
+  const StateLayout& layout = L.layout();
   ControlInput out;
   if (layout.is_shadower(robot)) {
     const int j = robot - layout.num_shadowees();
     const Shadower& s = scenario.shadowers[Idx(j)];
-    const Vec2 e = UnitVector(x[layout.theta(j)]);
+    const double theta = x[layout.theta(j)];
+    const Vec2 e = UnitVector(theta);
     // (6): u01 = −(1/δ1) L_r cos θ, u02 = −(1/δ2) L_r sin θ, with L_r = ∇_q L · e(θ).
     const double L_r = grad[Idx(robot)].dot(e);
     out.w = L_r * e;
     out.u = -out.w.cwiseQuotient(s.gains.delta);
-    out.u = ApplySpeedLimit(out.u, s.max_speed);
+    const VelocityLimits limits = LimitsOf(scenario, robot, HeadingOf(layout, robot, x));
+    if (limits.max_speed || limits.max_lateral_speed) {
+      // E: the true velocity is s a + t, a = (v · e) e the radial part (1) uses and
+      // t = r θ̇ e⊥ = (r / ρ)(u_σ · e⊥) e⊥ the tangential part the scaled shadowee sets.
+      const Vec2 e_perp = UnitNormal(theta);
+      const double rho = (z[Idx(s.chases)] - s.focal_point).norm();
+      const Vec2 radial = out.u.dot(e) * e;
+      const Vec2 tangential = (x[layout.r(j)] / rho) * u_chased.dot(e_perp) * e_perp;
+      out.scale = ShadowerScale(limits, radial, tangential);
+      if (out.scale < 1.0) out.u *= out.scale;
+    }
     return out;
   }
   const int k = robot;
@@ -60,7 +79,21 @@ ControlInput RobotInput(const LyapunovFunction& L, int robot, const StateVector&
   }
   // (6): u11 = −(1/δ3)(L_x − L_θ sin θ / √(2S)), u12 = −(1/δ4)(L_y + L_θ cos θ / √(2S)).
   out.u = -out.w.cwiseQuotient(s.gains.delta);
-  out.u = ApplySpeedLimit(out.u, s.max_speed);
+  // E: s_k = ShadoweeScale of its own limits and its chasers' loads b_j, taken one by one so
+  // that the control loop does not allocate.
+  out.scale = ScaleWithin(LimitsOf(scenario, k, HeadingOf(layout, k, x)), out.u);
+  for (int j : L.Chasers(k)) {
+    const int chaser = layout.shadower_robot(j);
+    const VelocityLimits limits = LimitsOf(scenario, chaser, HeadingOf(layout, chaser, x));
+    if (!limits.max_speed && !limits.max_lateral_speed) continue;
+    const double theta = x[layout.theta(j)];
+    const Vec2 e_perp = UnitNormal(theta);
+    const double rho = (p - scenario.shadowers[Idx(j)].focal_point).norm();
+    // b_j = (r_j / ρ_j)(v · e⊥(θ_j)) e⊥(θ_j): the chaser's tangential velocity per unit of s_k.
+    const Vec2 b = (x[layout.r(j)] / rho) * out.u.dot(e_perp) * e_perp;
+    out.scale = std::min(out.scale, ScaleWithin(limits, b, kTangentialShare));
+  }
+  if (out.scale < 1.0) out.u *= out.scale;
   return out;
 }
 
@@ -75,24 +108,31 @@ double AllInputs(const LyapunovFunction& L, const StateVector& x, ControllerWork
     for (Vec2& ui : *u) ui.setZero();
     return std::nan("");
   }
+  ws->input.resize(Idx(n));
+  const StateLayout& layout = L.layout();
   double L_dot = 0.0;
+  // Robots are numbered shadowees first: every shadower finds its shadowee's scaled input.
   for (int i = 0; i < n; ++i) {
-    const ControlInput in = RobotInput(L, i, x, ws->z, ws->grad);
+    const Vec2 u_chased =
+        layout.is_shadower(i)
+            ? (*u)[Idx(L.scenario().shadowers[Idx(i - layout.num_shadowees())].chases)]
+            : Vec2::Zero();
+    const ControlInput& in = ws->input[Idx(i)] = RobotInput(L, i, x, ws->z, ws->grad, u_chased);
     (*u)[Idx(i)] = in.u;
-    L_dot += in.w.dot(in.u);  // L̇ = Σ w·u; = −Σ δ u² when u = −w./δ
+    L_dot += in.w.dot(in.u);  // L̇ = Σ w·u = −Σ s δ v² with u = s v, v = −w./δ
   }
   return L_dot;
 }
 
 bool ShareInput(const LyapunovFunction& L, int robot, const StateVector& x, ControllerWorkspace* ws,
-                ControlInput* input) {
+                ControlInput* input, const Vec2& u_chased) {
   const Scenario& scenario = L.scenario();
-  const StateLayout layout(scenario);
+  const StateLayout& layout = L.layout();
   ws->z.resize(Idx(L.num_robots()));
   ws->grad.resize(Idx(L.num_robots()));
   PositionsOf(scenario, layout, L.RequiredRobots(robot), x, &ws->z);
   if (!L.ShareGradient(robot, ws->z, &ws->grad)) return false;
-  *input = RobotInput(L, robot, x, ws->z, ws->grad);
+  *input = RobotInput(L, robot, x, ws->z, ws->grad, u_chased);
   return true;
 }
 

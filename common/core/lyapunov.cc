@@ -7,7 +7,8 @@
 
 namespace mocam::core {
 
-LyapunovFunction::LyapunovFunction(const Scenario& scenario) : scenario_(scenario) {
+LyapunovFunction::LyapunovFunction(const Scenario& scenario)
+    : scenario_(scenario), layout_(scenario) {
   const int M = scenario.num_shadowees();
   const int N = scenario.num_shadowers();
   robots_.resize(Idx(M + N));

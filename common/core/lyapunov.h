@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "common/core/scenario.h"
+#include "common/core/state.h"
 
 namespace mocam::core {
 
@@ -71,6 +72,8 @@ class LyapunovFunction {
   const std::vector<Pair>& pairs() const { return pairs_; }
   int num_robots() const { return static_cast<int>(robots_.size()); }
   const Scenario& scenario() const { return scenario_; }
+  /// StateLayout(scenario()), built once.
+  const StateLayout& layout() const { return layout_; }
 
   static constexpr double kOutsideDomain = std::numeric_limits<double>::infinity();
 
@@ -97,6 +100,7 @@ class LyapunovFunction {
                     Terms* terms) const;
 
   Scenario scenario_;
+  StateLayout layout_;
   std::vector<RobotTerms> robots_;
   std::vector<Pair> pairs_;
   std::vector<std::vector<int>> chasers_;

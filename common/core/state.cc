@@ -5,8 +5,9 @@ namespace mocam::core {
 StateLayout::StateLayout(const Scenario& scenario)
     : StateLayout(scenario.num_shadowees(), scenario.num_shadowers()) {
   for (int i = 0; i < num_robots(); ++i) {
-    if (BodyOf(scenario, i).kinematics == Kinematics::kUnicycle)
-      heading_slot_[Idx(i)] = num_unicycles_++;
+    if (BodyOf(scenario, i).kinematics != Kinematics::kUnicycle) continue;
+    if (heading_slot_.empty()) heading_slot_.assign(Idx(num_robots()), -1);
+    heading_slot_[Idx(i)] = num_unicycles_++;
   }
 }
 

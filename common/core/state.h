@@ -28,9 +28,7 @@ class StateLayout {
   StateLayout() = default;
   /// A team of holonomic robots only.
   StateLayout(int num_shadowees, int num_shadowers)
-      : num_shadowees_(num_shadowees),
-        num_shadowers_(num_shadowers),
-        heading_slot_(Idx(num_shadowees + num_shadowers), -1) {}
+      : num_shadowees_(num_shadowees), num_shadowers_(num_shadowers) {}
   explicit StateLayout(const Scenario& scenario);
 
   int num_shadowees() const { return num_shadowees_; }
@@ -45,7 +43,9 @@ class StateLayout {
   std::size_t r(int j) const { return 2 * Idx(num_shadowees_ + j); }
   std::size_t theta(int j) const { return r(j) + 1; }
   /// Whether robot `robot` is a unicycle (has a heading in x).
-  bool is_unicycle(int robot) const { return heading_slot_[Idx(robot)] >= 0; }
+  bool is_unicycle(int robot) const {
+    return !heading_slot_.empty() && heading_slot_[Idx(robot)] >= 0;
+  }
   /// Index of the heading ψ of unicycle robot `robot` (is_unicycle(robot) must hold).
   std::size_t heading(int robot) const {
     return 2 * Idx(num_robots()) + Idx(heading_slot_[Idx(robot)]);
@@ -59,7 +59,9 @@ class StateLayout {
   int num_shadowees_ = 0;
   int num_shadowers_ = 0;
   int num_unicycles_ = 0;
-  std::vector<int> heading_slot_;  ///< per robot: its rank among the unicycles, or −1
+  /// Per robot: its rank among the unicycles, or −1; empty when there is none, so that the
+  /// layout of a holonomic team, built in the control loop, does not allocate.
+  std::vector<int> heading_slot_;
 };
 
 /// The kinematics and limits of robot `robot` (shadowees first), whichever its role.

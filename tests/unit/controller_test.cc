@@ -1,7 +1,8 @@
 // Properties of the controller (6), generalised (common/core/controller.h): L̇ = −Σ δ|u|², L̇ as
 // the directional derivative of L along the closed loop (which checks (1) and (6) together), the
 // reduction to the paper's (6), the equilibrium, each robot's share against the full evaluation,
-// the exactness of RequiredRobots, and the speed limit.
+// the exactness of RequiredRobots, and the speed limits on the true velocity (docs/MATH.md E, F)
+// for teams mixing holonomic and unicycle robots.
 
 #include "common/core/controller.h"
 
@@ -15,6 +16,8 @@
 
 #include "common/core/index.h"
 #include "common/core/kinematics.h"
+#include "common/core/speed_limits.h"
+#include "tests/support/mixed_teams.h"
 #include "tests/support/paper_scenarios.h"
 #include "tests/support/random_scenarios.h"
 
@@ -316,16 +319,24 @@ TEST(ControllerTest, OutsideDomainGivesNaN) {
 TEST(ControllerTest, ShareInputEqualsAllInputs) {
   std::vector<Sample> samples = MultiRobotSamples(106, 60, 4);
   for (Sample& s : MultiRobotSamples(107, 20, 5, /*speed_limits=*/true)) samples.push_back(s);
+  for (Sample& s : testing::MixedSamples(1071, 30, 5)) samples.push_back(s);
   for (const Sample& s : PaperSamples(108, 50)) samples.push_back(s);
   for (const Sample& sample : samples) {
     const LyapunovFunction L(sample.scenario);
+    const StateLayout& layout = L.layout();
     ControllerWorkspace all_ws(L.num_robots());
     std::vector<Vec2> u;
     ASSERT_FALSE(std::isnan(AllInputs(L, sample.x, &all_ws, &u)));
     ControllerWorkspace ws(L.num_robots());  // reused across robots, as an agent would not
     for (int i = 0; i < L.num_robots(); ++i) {
       ControlInput in;
-      ASSERT_TRUE(ShareInput(L, i, sample.x, &ws, &in));
+      // A shadower's scale needs its shadowee's scaled input (lock-step: it evaluates it itself).
+      const Vec2 u_chased =
+          layout.is_shadower(i)
+              ? u[Idx(sample.scenario.shadowers[Idx(i - layout.num_shadowees())].chases)]
+              : Vec2::Zero();
+      ASSERT_TRUE(ShareInput(L, i, sample.x, &ws, &in, u_chased));
+      EXPECT_EQ(in.scale, all_ws.input[Idx(i)].scale);
       // ≤ 1e-12 relative (the two sum the same terms; in practice they agree bit for bit).
       EXPECT_LE((in.u - u[Idx(i)]).norm(), 1e-12 * u[Idx(i)].norm()) << "robot " << i;
     }
@@ -348,6 +359,7 @@ bool BitIdentical(const ControlInput& a, const ControlInput& b) {
 // is not too large — perturbing any required robot (by 1e-3 of its state) changes the input.
 TEST(ControllerTest, RequiredRobotsAreExact) {
   std::vector<Sample> samples = MultiRobotSamples(109, 60, 3);
+  for (Sample& s : testing::MixedSamples(1091, 20, 3)) samples.push_back(s);
   Random rng(110);
   for (int n = 0; n < 20; ++n) {  // also larger scenarios with η = 0, where the sets are small
     RandomScenarioOptions o;
@@ -375,6 +387,7 @@ TEST(ControllerTest, RequiredRobotsAreExact) {
       for (int b = 0; b < L.num_robots(); ++b) {
         if (!std::binary_search(required.begin(), required.end(), b)) {
           SetRobotState(layout, b, kNaN, kNaN, &masked);
+          if (layout.is_unicycle(b)) masked[layout.heading(b)] = kNaN;
         }
       }
       ControllerWorkspace nan_ws(L.num_robots());
@@ -412,51 +425,102 @@ TEST(ControllerTest, ApplySpeedLimitScalesUniformly) {
   EXPECT_EQ(ApplySpeedLimit({0.0, 0.0}, 1.0), Vec2(0.0, 0.0));
 }
 
-// With speed limits: |u| ≤ v_max, u = s·u_free with s ∈ (0, 1] (direction kept), and L̇ = Σ w·u
-// still ≤ 0, between L̇_free and 0, and still the directional derivative of L along the (limited)
-// closed loop.
-TEST(ControllerTest, SpeedLimitKeepsDirectionAndLyapunovDecrease) {
-  const std::vector<Sample> samples = MultiRobotSamples(111, 60, 5, /*speed_limits=*/true);
+// With speed limits (docs/MATH.md E, F): u = s v with v = −w./δ unchanged and s ∈ (0, 1]; every
+// robot's true velocity (a shadower's tangential part included, a unicycle's limits at its
+// heading) within its limits; the tangential velocity a shadowee forces on each chaser within
+// kTangentialShare of the chaser's limits; each scale maximal (1, or a limit is reached);
+// L̇ = −Σ s δ |v|² ≤ 0, between L̇_free and 0, and still the directional derivative of L along the
+// limited closed loop.
+double TrueVelocityGauge(const Scenario& s, const StateVector& x, int robot, const Vec2& z_dot) {
+  const StateLayout layout(s);
+  const double psi = layout.is_unicycle(robot) ? x[layout.heading(robot)] : 0.0;
+  return LimitsOf(s, robot, psi).Gauge(z_dot);
+}
+
+TEST(ControllerTest, SpeedLimitsBoundTheTrueVelocityAndKeepLyapunovDecrease) {
+  std::vector<Sample> samples = MultiRobotSamples(111, 60, 5, /*speed_limits=*/true);
+  for (Sample& s : testing::MixedSamples(1111, 80, 5)) samples.push_back(s);
   int limited = 0;
+  int limited_by_chaser = 0;
   for (const Sample& sample : samples) {
     const Scenario& s = sample.scenario;
     Scenario free = s;
-    for (Shadowee& e : free.shadowees) e.max_speed.reset();
-    for (Shadower& r : free.shadowers) r.max_speed.reset();
+    for (Shadowee& e : free.shadowees) {
+      e.max_speed.reset();
+      e.unicycle.max_turn_rate.reset();
+    }
+    for (Shadower& r : free.shadowers) {
+      r.max_speed.reset();
+      r.unicycle.max_turn_rate.reset();
+    }
     const LyapunovFunction L(s);
     const LyapunovFunction L_free(free);
+    const StateLayout& layout = L.layout();
     ControllerWorkspace ws(L.num_robots());
+    ControllerWorkspace ws_free(L.num_robots());
     std::vector<Vec2> u;
     std::vector<Vec2> u_free;
     const double L_dot = AllInputs(L, sample.x, &ws, &u);
-    const double L_dot_free = AllInputs(L_free, sample.x, &ws, &u_free);
+    const double L_dot_free = AllInputs(L_free, sample.x, &ws_free, &u_free);
     EXPECT_LE(L_dot, 0.0);
     EXPECT_GE(L_dot, L_dot_free * (1.0 + 1e-14));  // each term w·u = s (w·u_free), s ≤ 1
-    const int M = s.num_shadowees();
+    double expected = 0.0;                         // −Σ s δ |v|²
     for (int i = 0; i < L.num_robots(); ++i) {
-      const std::optional<double>& v_max =
-          i < M ? s.shadowees[Idx(i)].max_speed : s.shadowers[Idx(i - M)].max_speed;
-      const double speed_free = u_free[Idx(i)].norm();
-      if (!v_max || speed_free <= *v_max) {
-        EXPECT_EQ(u[Idx(i)], u_free[Idx(i)]);
+      const ControlInput& in = ws.input[Idx(i)];
+      EXPECT_EQ(in.w, ws_free.input[Idx(i)].w);  // the limits do not change w
+      const Vec2 v = -in.w.cwiseQuotient(GainsOf(s, i).delta);
+      EXPECT_GT(in.scale, 0.0);
+      EXPECT_LE(in.scale, 1.0);
+      EXPECT_LE((in.u - in.scale * v).norm(), 1e-15 * v.norm());
+      const Vec2& d = GainsOf(s, i).delta;
+      expected -= in.scale * (d.x() * v.x() * v.x() + d.y() * v.y() * v.y());
+    }
+    EXPECT_NEAR(L_dot, expected, 1e-13 * std::abs(expected));
+
+    StateVector dxdt;
+    StateDerivative(s, sample.x, u, &dxdt);
+    std::vector<Vec2> z_dot;
+    RobotVelocities(s, sample.x, dxdt, &z_dot);
+    std::vector<Vec2> z;
+    RobotPositions(s, sample.x, &z);
+    for (int i = 0; i < L.num_robots(); ++i) {
+      const double g = TrueVelocityGauge(s, sample.x, i, z_dot[Idx(i)]);
+      EXPECT_LE(g, 1.0 + 1e-12) << "robot " << i;
+      const double scale = ws.input[Idx(i)].scale;
+      if (scale < 1.0) ++limited;
+      if (layout.is_shadower(i)) {
+        const int j = i - layout.num_shadowees();
+        const double theta = sample.x[layout.theta(j)];
+        // t = r θ̇ e⊥(θ): set by the shadowee, within the share of the shadower's limits.
+        const Vec2 t = sample.x[layout.r(j)] * dxdt[layout.theta(j)] * UnitNormal(theta);
+        EXPECT_LE(TrueVelocityGauge(s, sample.x, i, t), kTangentialShare * (1.0 + 1e-12));
+        if (scale < 1.0) {
+          EXPECT_GE(g, 1.0 - 1e-12) << "shadower " << j << " not maximal";
+        }
         continue;
       }
-      ++limited;
-      EXPECT_LE(u[Idx(i)].norm(), *v_max * (1.0 + 1e-15));
-      EXPECT_NEAR(u[Idx(i)].norm(), *v_max, 1e-14 * *v_max);
-      // Direction: u ∥ u_free, same sense (cross product ≈ 0 relative to |u||u_free|).
-      const double cross = u[Idx(i)].x() * u_free[Idx(i)].y() - u[Idx(i)].y() * u_free[Idx(i)].x();
-      EXPECT_LE(std::abs(cross), 1e-14 * u[Idx(i)].norm() * speed_free);
-      EXPECT_GT(u[Idx(i)].dot(u_free[Idx(i)]), 0.0);
+      if (scale == 1.0) continue;
+      // The shadowee's scale is set by its own limits or by one chaser's share.
+      double tightest = g;
+      for (int j : L.Chasers(i)) {
+        const double theta = sample.x[layout.theta(j)];
+        const Vec2 t = sample.x[layout.r(j)] * dxdt[layout.theta(j)] * UnitNormal(theta);
+        const double share =
+            TrueVelocityGauge(s, sample.x, layout.shadower_robot(j), t) / kTangentialShare;
+        if (share > g) ++limited_by_chaser;
+        tightest = std::max(tightest, share);
+      }
+      EXPECT_GE(tightest, 1.0 - 1e-12) << "shadowee " << i << " not maximal";
     }
   }
-  EXPECT_GT(limited, 100);  // the limit was active often enough to mean something
+  EXPECT_GT(limited_by_chaser, 50);  // chasers slowed their shadowee often enough
+  EXPECT_GT(limited, 100);           // the limit was active often enough to mean something
   double in_tol = 0.0;
   const double worst = WorstDirectionalError(samples, &in_tol);
   std::printf(
-      "speed limits: %d limited inputs; L_dot vs directional derivative max err %.3g "
-      "(%.3g of tol)\n",
-      limited, worst, in_tol);
+      "speed limits: %d limited inputs (%d by a chaser); L_dot vs directional derivative max err "
+      "%.3g (%.3g of tol)\n",
+      limited, limited_by_chaser, worst, in_tol);
 }
 
 }  // namespace
