@@ -1,6 +1,7 @@
 #include "common/core/kinematics.h"
 
 #include "common/core/index.h"
+#include "common/core/speed_limits.h"
 
 namespace mocam::core {
 
@@ -29,6 +30,24 @@ void StateDerivative(const Scenario& scenario, const StateVector& x, const std::
     (*dxdt)[layout.r(j)] = rates.x();
     (*dxdt)[layout.theta(j)] = rates.y();
   }
+  if (layout.num_unicycles() == 0) return;
+  for (int i = 0; i < layout.num_robots(); ++i) {
+    if (!layout.is_unicycle(i)) continue;
+    Vec2 z_dot = u[Idx(i)];
+    if (layout.is_shadower(i)) {
+      // q̇ = ṙ e(θ) + r θ̇ e⊥(θ): the control point's true velocity, not the input.
+      const int j = i - layout.num_shadowees();
+      const double theta = x[layout.theta(j)];
+      z_dot = (*dxdt)[layout.r(j)] * UnitVector(theta) +
+              x[layout.r(j)] * (*dxdt)[layout.theta(j)] * UnitNormal(theta);
+    }
+    (*dxdt)[layout.heading(i)] =
+        HeadingRate(z_dot, x[layout.heading(i)], BodyOf(scenario, i).unicycle->look_ahead);
+  }
+}
+
+double HeadingRate(const Vec2& z_dot, double heading, double look_ahead) {
+  return UnicycleCommandFor(z_dot, heading, look_ahead).omega;
 }
 
 void RobotVelocities(const Scenario& scenario, const StateVector& x, const StateVector& dxdt,

@@ -1,6 +1,82 @@
 #include "common/core/state.h"
 
+#include <cmath>
+
+#include "common/core/controller.h"
+
 namespace mocam::core {
+
+namespace {
+
+/// The heading of the control point's velocity at x0 under (6) with every limit ignored, for
+/// each unicycle robot without a given heading (0 when that velocity is zero or x0 is outside
+/// D); the given heading for the others; 0 for holonomic robots. Per robot.
+std::vector<double> DefaultHeadings(const Scenario& scenario, const StateVector& x0) {
+  const StateLayout layout(scenario);
+  const int n = layout.num_robots();
+  std::vector<double> psi(Idx(n), 0.0);
+  bool wanted = false;
+  for (int i = 0; i < n; ++i) {
+    const RobotBody body = BodyOf(scenario, i);
+    if (body.kinematics != Kinematics::kUnicycle) continue;
+    if (body.unicycle->heading) {
+      psi[Idx(i)] = *body.unicycle->heading;
+    } else {
+      wanted = true;
+    }
+  }
+  if (!wanted) return psi;
+  const LyapunovFunction L(scenario);
+  std::vector<Vec2> z;
+  std::vector<Vec2> grad;
+  RobotPositions(scenario, x0, &z);
+  if (L.ValueAndGradient(z, &grad) == LyapunovFunction::kOutsideDomain) return psi;
+  // v = −w ./ δ of (6), unscaled: w does not depend on the limits.
+  std::vector<Vec2> v(Idx(n));
+  for (int i = 0; i < n; ++i) {
+    const Gains& gains = layout.is_shadower(i)
+                             ? scenario.shadowers[Idx(i - layout.num_shadowees())].gains
+                             : scenario.shadowees[Idx(i)].gains;
+    v[Idx(i)] = -RobotInput(L, i, x0, z, grad).w.cwiseQuotient(gains.delta);
+  }
+  for (int i = 0; i < n; ++i) {
+    const RobotBody body = BodyOf(scenario, i);
+    if (body.kinematics != Kinematics::kUnicycle || body.unicycle->heading) continue;
+    Vec2 z_dot = v[Idx(i)];
+    if (layout.is_shadower(i)) {
+      // q̇ = ṙ e + r θ̇ e⊥ with ṙ = v_j · e and θ̇ = v_σ · e⊥ / ρ (1).
+      const int j = i - layout.num_shadowees();
+      const Shadower& s = scenario.shadowers[Idx(j)];
+      const double theta = x0[layout.theta(j)];
+      const Vec2 e = UnitVector(theta);
+      const Vec2 e_perp = UnitNormal(theta);
+      const double rho = (z[Idx(s.chases)] - s.focal_point).norm();
+      z_dot =
+          v[Idx(i)].dot(e) * e + (x0[layout.r(j)] / rho) * v[Idx(s.chases)].dot(e_perp) * e_perp;
+    }
+    if (z_dot.x() != 0.0 || z_dot.y() != 0.0) psi[Idx(i)] = std::atan2(z_dot.y(), z_dot.x());
+  }
+  return psi;
+}
+
+/// x(0) without the headings.
+StateVector PositionState(const Scenario& scenario) {
+  const StateLayout layout(scenario);
+  StateVector x(layout.size());
+  for (int k = 0; k < layout.num_shadowees(); ++k) {
+    const Vec2& p0 = scenario.shadowees[Idx(k)].initial_position;
+    x[layout.p(k)] = p0.x();
+    x[layout.p(k) + 1] = p0.y();
+  }
+  for (int j = 0; j < layout.num_shadowers(); ++j) {
+    const Shadower& s = scenario.shadowers[Idx(j)];
+    x[layout.r(j)] = s.initial_r;
+    x[layout.theta(j)] = s.initial_theta;
+  }
+  return x;
+}
+
+}  // namespace
 
 StateLayout::StateLayout(const Scenario& scenario)
     : StateLayout(scenario.num_shadowees(), scenario.num_shadowers()) {
@@ -26,18 +102,20 @@ RobotBody BodyOf(const Scenario& scenario, int robot) {
   return body;
 }
 
+double InitialHeading(const Scenario& scenario, int robot) {
+  const RobotBody body = BodyOf(scenario, robot);
+  if (body.kinematics != Kinematics::kUnicycle) return 0.0;
+  if (body.unicycle->heading) return *body.unicycle->heading;
+  return DefaultHeadings(scenario, PositionState(scenario))[Idx(robot)];
+}
+
 StateVector InitialState(const Scenario& scenario) {
   const StateLayout layout(scenario);
-  StateVector x(layout.size());
-  for (int k = 0; k < layout.num_shadowees(); ++k) {
-    const Vec2& p0 = scenario.shadowees[static_cast<std::size_t>(k)].initial_position;
-    x[layout.p(k)] = p0.x();
-    x[layout.p(k) + 1] = p0.y();
-  }
-  for (int j = 0; j < layout.num_shadowers(); ++j) {
-    const Shadower& s = scenario.shadowers[static_cast<std::size_t>(j)];
-    x[layout.r(j)] = s.initial_r;
-    x[layout.theta(j)] = s.initial_theta;
+  StateVector x = PositionState(scenario);
+  if (layout.num_unicycles() == 0) return x;
+  const std::vector<double> psi = DefaultHeadings(scenario, x);
+  for (int i = 0; i < layout.num_robots(); ++i) {
+    if (layout.is_unicycle(i)) x[layout.heading(i)] = psi[Idx(i)];
   }
   return x;
 }

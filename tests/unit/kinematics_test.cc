@@ -1,6 +1,7 @@
 // The kinematics (1), generalised (common/core/kinematics.h), and the state layout it works on
 // (common/core/state.h): (1) in the paper's variables, θ̇ as the bearing rate, the world
-// velocities as time derivatives of the positions.
+// velocities as time derivatives of the positions, the headings of unicycle robots
+// (docs/MATH.md F) and their initial values.
 
 #include "common/core/kinematics.h"
 
@@ -10,8 +11,11 @@
 #include <cmath>
 #include <vector>
 
+#include "common/core/controller.h"
 #include "common/core/index.h"
+#include "common/core/speed_limits.h"
 #include "common/core/state.h"
+#include "tests/support/mixed_teams.h"
 #include "tests/support/paper_scenarios.h"
 #include "tests/support/random_scenarios.h"
 
@@ -201,6 +205,127 @@ TEST(KinematicsTest, RobotVelocitiesAreTimeDerivativesOfPositions) {
     // A shadowee's velocity is its input; a shadower's is not (only u_j · e(θ_j) acts).
     for (int k = 0; k < s.num_shadowees(); ++k) EXPECT_EQ(v[Idx(k)], u[Idx(k)]);
   }
+}
+
+// ψ̇ = ż · e⊥(ψ) / ℓ: the wheel axle b = z − ℓ e(ψ) then moves along e(ψ) only (no sideways
+// slip), at the forward speed v = ż · e(ψ).
+TEST(KinematicsTest, HeadingRateMovesTheAxleForwardOnly) {
+  Random rng(205);
+  for (int n = 0; n < 10000; ++n) {
+    const Vec2 z_dot = rng.InBox(5.0);
+    const double psi = rng.Uniform(-10.0, 10.0);
+    const double ell = rng.Uniform(0.01, 1.0);
+    const double psi_dot = HeadingRate(z_dot, psi, ell);
+    const Vec2 axle_dot = z_dot - ell * psi_dot * UnitNormal(psi);  // d/dt (z − ℓ e(ψ))
+    EXPECT_LE(std::abs(axle_dot.dot(UnitNormal(psi))), 1e-14 * std::max(1.0, z_dot.norm()));
+    EXPECT_NEAR(axle_dot.dot(UnitVector(psi)), z_dot.dot(UnitVector(psi)), 1e-14 * z_dot.norm());
+    EXPECT_EQ(psi_dot, UnicycleCommandFor(z_dot, psi, ell).omega);
+  }
+}
+
+// In a mixed team, StateDerivative gives (p, r, θ) rates as for holonomic robots and, for each
+// unicycle, ψ̇ = HeadingRate of its control point's true velocity (RobotVelocities).
+TEST(KinematicsTest, StateDerivativeTurnsEachUnicycleWithItsControlPoint) {
+  int unicycles = 0;
+  for (const testing::StateSample& sample : testing::MixedSamples(206, 60, 3)) {
+    const Scenario& s = sample.scenario;
+    const StateLayout layout(s);
+    Random rng(static_cast<std::uint64_t>(unicycles) + 1);
+    const std::vector<Vec2> u = RandomInputs(rng, s.num_robots());
+    StateVector dxdt;
+    StateDerivative(s, sample.x, u, &dxdt);
+    ASSERT_EQ(dxdt.size(), layout.size());
+    Scenario holonomic = s;
+    for (Shadowee& e : holonomic.shadowees) e.kinematics = Kinematics::kHolonomic;
+    for (Shadower& r : holonomic.shadowers) r.kinematics = Kinematics::kHolonomic;
+    const std::size_t n = 2 * Idx(s.num_robots());
+    StateVector x_holonomic = sample.x;
+    x_holonomic.resize(n);
+    StateVector dxdt_holonomic;
+    StateDerivative(holonomic, x_holonomic, u, &dxdt_holonomic);
+    for (std::size_t i = 0; i < n; ++i) EXPECT_EQ(dxdt[i], dxdt_holonomic[i]);
+    std::vector<Vec2> z_dot;
+    RobotVelocities(s, sample.x, dxdt, &z_dot);
+    for (int i = 0; i < s.num_robots(); ++i) {
+      if (!layout.is_unicycle(i)) continue;
+      ++unicycles;
+      const double ell = BodyOf(s, i).unicycle->look_ahead;
+      EXPECT_NEAR(dxdt[layout.heading(i)],
+                  z_dot[Idx(i)].dot(UnitNormal(sample.x[layout.heading(i)])) / ell,
+                  1e-12 * std::max(1.0, std::abs(dxdt[layout.heading(i)])));
+    }
+  }
+  EXPECT_GT(unicycles, 100);
+}
+
+// ψ(0): the given heading, else the direction of the control point's velocity of the closed loop
+// (1) + (6) at x(0) with every limit removed (0 where that velocity is zero).
+TEST(StateTest, InitialHeadingIsGivenOrThatOfTheFreeVelocity) {
+  Random rng(207);
+  int defaulted = 0;
+  for (int n = 0; n < 60; ++n) {
+    RandomScenarioOptions o;
+    o.num_shadowees = rng.Int(1, 3);
+    o.num_shadowers = rng.Int(1, 4);
+    o.num_obstacles = rng.Int(0, 2);
+    o.speed_limits = true;
+    Scenario s = RandomScenario(rng, o);
+    testing::MakeMixed(rng, &s, 0.7);
+    const StateLayout layout(s);
+    const StateVector x0 = InitialState(s);
+    ASSERT_EQ(x0.size(), layout.size());
+    Scenario free = s;
+    for (Shadowee& e : free.shadowees) {
+      e.max_speed.reset();
+      e.unicycle.max_turn_rate.reset();
+    }
+    for (Shadower& r : free.shadowers) {
+      r.max_speed.reset();
+      r.unicycle.max_turn_rate.reset();
+    }
+    const LyapunovFunction L_free(free);
+    ControllerWorkspace ws;
+    std::vector<Vec2> u;
+    ASSERT_FALSE(std::isnan(AllInputs(L_free, x0, &ws, &u)));
+    StateVector dxdt;
+    StateDerivative(free, x0, u, &dxdt);
+    std::vector<Vec2> z_dot;
+    RobotVelocities(free, x0, dxdt, &z_dot);
+    for (int i = 0; i < s.num_robots(); ++i) {
+      if (!layout.is_unicycle(i)) {
+        EXPECT_EQ(InitialHeading(s, i), 0.0);
+        continue;
+      }
+      const double psi = x0[layout.heading(i)];
+      EXPECT_EQ(InitialHeading(s, i), psi);
+      const std::optional<double>& given = BodyOf(s, i).unicycle->heading;
+      if (given) {
+        EXPECT_EQ(psi, *given);
+        continue;
+      }
+      ++defaulted;
+      const Vec2& v = z_dot[Idx(i)];
+      EXPECT_NEAR(std::remainder(psi - std::atan2(v.y(), v.x()), 2 * M_PI), 0.0, 1e-12);
+    }
+  }
+  EXPECT_GT(defaulted, 20);
+
+  // A lone shadowee on its target: no velocity, heading 0.
+  Scenario still = testing::PaperScenario1();
+  still.shadowers.clear();
+  still.shadowees[0].initial_position = still.shadowees[0].target;
+  still.shadowees[0].kinematics = Kinematics::kUnicycle;
+  EXPECT_EQ(InitialHeading(still, 0), 0.0);
+  EXPECT_EQ(InitialState(still).size(), 3u);
+  // The paper's hunter as a unicycle faces the direction it is first driven in.
+  Scenario paper = testing::PaperScenario1();
+  paper.shadowers[0].kinematics = Kinematics::kUnicycle;
+  paper.shadowers[0].safety_radius = 0.1;
+  const StateVector x0 = InitialState(paper);
+  ASSERT_EQ(x0.size(), 5u);
+  EXPECT_TRUE(std::isfinite(x0[4]));
+  paper.shadowers[0].unicycle.heading = 1.25;
+  EXPECT_EQ(InitialState(paper)[4], 1.25);
 }
 
 }  // namespace
