@@ -106,4 +106,65 @@ const InstantMeasures& RunMonitor::Add(double t, const std::vector<Vec2>& z, dou
   return last_;
 }
 
+CommandedPeakMonitor::CommandedPeakMonitor(const Scenario& scenario)
+    : layout_(scenario),
+      look_ahead_(Idx(scenario.num_robots()), 0.0),
+      speed_sq_(Idx(scenario.num_robots()), 0.0),
+      turn_rate_(Idx(scenario.num_robots()), 0.0) {
+  for (int i = 0; i < scenario.num_robots(); ++i) {
+    if (layout_.is_unicycle(i)) look_ahead_[Idx(i)] = BodyOf(scenario, i).unicycle->look_ahead;
+  }
+}
+
+void CommandedPeakMonitor::Add(int robot, const Vec2& z_dot, double heading) {
+  double& speed_sq = speed_sq_[Idx(robot)];
+  if (!layout_.is_unicycle(robot)) {
+    speed_sq = std::max(speed_sq, z_dot.squaredNorm());
+    return;
+  }
+  // F: v = ż · e(ψ), ω = ż · e⊥(ψ) / ℓ.
+  const double v = z_dot.dot(UnitVector(heading));
+  speed_sq = std::max(speed_sq, v * v);
+  turn_rate_[Idx(robot)] = std::max(
+      turn_rate_[Idx(robot)], std::abs(z_dot.dot(UnitNormal(heading))) / look_ahead_[Idx(robot)]);
+}
+
+void CommandedPeakMonitor::Add(const std::vector<Vec2>& z_dot, const std::vector<double>& heading) {
+  for (int i = 0; i < layout_.num_robots(); ++i) {
+    Add(i, z_dot[Idx(i)], layout_.is_unicycle(i) ? heading[Idx(i)] : 0.0);
+  }
+}
+
+void CommandedPeakMonitor::AddClosedLoop(const StateVector& x, const StateVector& dxdt) {
+  for (int k = 0; k < layout_.num_shadowees(); ++k) {
+    const Vec2 p_dot(dxdt[layout_.p(k)], dxdt[layout_.p(k) + 1]);
+    if (layout_.is_unicycle(k)) {
+      Add(k, p_dot, x[layout_.heading(k)]);
+    } else {
+      speed_sq_[Idx(k)] = std::max(speed_sq_[Idx(k)], p_dot.squaredNorm());
+    }
+  }
+  for (int j = 0; j < layout_.num_shadowers(); ++j) {
+    const int i = layout_.shadower_robot(j);
+    const double r_dot = dxdt[layout_.r(j)];
+    const double tangential = x[layout_.r(j)] * dxdt[layout_.theta(j)];  // r θ̇
+    if (layout_.is_unicycle(i)) {
+      const double theta = x[layout_.theta(j)];
+      Add(i, r_dot * UnitVector(theta) + tangential * UnitNormal(theta), x[layout_.heading(i)]);
+    } else {
+      // |q̇|² = ṙ² + (r θ̇)²: e(θ) ⟂ e⊥(θ).
+      speed_sq_[Idx(i)] = std::max(speed_sq_[Idx(i)], r_dot * r_dot + tangential * tangential);
+    }
+  }
+}
+
+std::vector<CommandedPeak> CommandedPeakMonitor::peaks() const {
+  std::vector<CommandedPeak> out(speed_sq_.size());
+  for (int i = 0; i < layout_.num_robots(); ++i) {
+    out[Idx(i)].speed = std::sqrt(speed_sq_[Idx(i)]);
+    if (layout_.is_unicycle(i)) out[Idx(i)].turn_rate = turn_rate_[Idx(i)];
+  }
+  return out;
+}
+
 }  // namespace mocam::core

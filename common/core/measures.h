@@ -43,6 +43,33 @@ struct CommandedPeak {
   std::optional<double> turn_rate;  ///< rad/s; unicycle only
 };
 
+/// Accumulates every robot's CommandedPeak over what it is fed: the closed-loop evaluations of
+/// the central simulator (every stage of every step), or the recorded instants of a distributed
+/// run (TraceRow's velocity and heading). One instance per run.
+class CommandedPeakMonitor {
+ public:
+  explicit CommandedPeakMonitor(const Scenario& scenario);
+
+  /// Robot `robot` commanded to move its control point at z_dot (m/s, world) with heading ψ
+  /// (rad; read for a unicycle only).
+  void Add(int robot, const Vec2& z_dot, double heading);
+  /// Every robot at once: z_dot[i] and heading[i] as in TraceRow's velocity and heading.
+  void Add(const std::vector<Vec2>& z_dot, const std::vector<double>& heading);
+  /// The closed loop at state x with derivative dxdt of (1) (kinematics.h): a shadower's
+  /// commanded velocity is q̇ = ṙ e + r θ̇ e⊥, tangential part included. Without unicycles this
+  /// needs no trigonometry, so that it can run at every evaluation.
+  void AddClosedLoop(const StateVector& x, const StateVector& dxdt);
+
+  /// Per robot, shadowees first.
+  std::vector<CommandedPeak> peaks() const;
+
+ private:
+  StateLayout layout_;
+  std::vector<double> look_ahead_;  ///< ℓ per robot; 0 for a holonomic robot
+  std::vector<double> speed_sq_;    ///< holonomic: max |ż|²; unicycle: max v²
+  std::vector<double> turn_rate_;   ///< unicycle: max |ω|
+};
+
 /// Everything summary.json reports of a run.
 struct RunSummary {
   bool converged = false;  ///< converged at t_end

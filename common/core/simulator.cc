@@ -5,13 +5,17 @@
 #include <limits>
 
 #include "common/core/kinematics.h"
+#include "common/core/speed_limits.h"
 
 namespace mocam::core {
 
 namespace odeint = boost::numeric::odeint;
 
 ClosedLoopSystem::ClosedLoopSystem(const LyapunovFunction& L)
-    : L_(L), ws_(L.num_robots()), u_(static_cast<std::size_t>(L.num_robots())) {}
+    : L_(L),
+      ws_(L.num_robots()),
+      commanded_(L.scenario()),
+      u_(static_cast<std::size_t>(L.num_robots())) {}
 
 void ClosedLoopSystem::operator()(const StateVector& x, StateVector& dxdt, double /*t*/) {
   Evaluate(x, &dxdt, nullptr, nullptr);
@@ -26,6 +30,7 @@ void ClosedLoopSystem::Evaluate(const StateVector& x, StateVector* dxdt, double*
     dxdt->assign(x.size(), std::numeric_limits<double>::quiet_NaN());
   } else {
     StateDerivative(L_.scenario(), x, u_, dxdt);
+    commanded_.AddClosedLoop(x, *dxdt);
   }
   if (L_dot != nullptr) *L_dot = ldot;
 }
@@ -40,6 +45,21 @@ TraceRow MakeTraceRow(ClosedLoopSystem& system, const Scenario& scenario, double
   row.position = system.positions();
   row.input = system.input();
   RobotVelocities(scenario, x, dxdt, &row.velocity);
+  const StateLayout layout(scenario);
+  const std::size_t n = row.velocity.size();
+  row.heading.assign(n, 0.0);
+  row.forward_speed.assign(n, 0.0);
+  row.turn_rate.assign(n, 0.0);
+  for (int i = 0; i < layout.num_robots(); ++i) {
+    if (!layout.is_unicycle(i)) continue;
+    // F: the (v, ω) that move the control point at its velocity.
+    const double psi = x[layout.heading(i)];
+    const UnicycleCommand c =
+        UnicycleCommandFor(row.velocity[Idx(i)], psi, BodyOf(scenario, i).unicycle->look_ahead);
+    row.heading[Idx(i)] = psi;
+    row.forward_speed[Idx(i)] = c.v;
+    row.turn_rate[Idx(i)] = c.omega;
+  }
   return row;
 }
 
@@ -93,6 +113,7 @@ class RunLoop {
 
   void Finish() {
     result_->summary = monitor_.summary();
+    result_->summary.commanded_peak = system_.commanded().peaks();
     if (result_->stop_reason.empty()) result_->stop_reason = "t_max";
     result_->evaluations = system_.evaluations();
   }

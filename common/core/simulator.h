@@ -15,7 +15,8 @@
 namespace mocam::core {
 
 /// The closed-loop vector field x ↦ dx/dt of (1) with the inputs of (6), in Boost.Odeint's
-/// system signature. Holds scratch buffers: one instance per thread.
+/// system signature. Holds scratch buffers: one instance per thread. Tracks every robot's
+/// commanded peak (measures.h) over every evaluation, the stages of every step included.
 class ClosedLoopSystem {
  public:
   explicit ClosedLoopSystem(const LyapunovFunction& L);
@@ -32,10 +33,13 @@ class ClosedLoopSystem {
   /// Forgets an excursion outside D, for an integrator that undoes the step that made it.
   void ClearLeftDomain() { left_domain_ = false; }
   std::size_t evaluations() const { return evaluations_; }
+  /// Every robot's largest commanded motion over every evaluation inside D so far.
+  const CommandedPeakMonitor& commanded() const { return commanded_; }
 
  private:
   const LyapunovFunction& L_;
   ControllerWorkspace ws_;
+  CommandedPeakMonitor commanded_;
   std::vector<Vec2> u_;
   bool left_domain_ = false;
   std::size_t evaluations_ = 0;
@@ -54,8 +58,8 @@ struct TraceRow {
   std::vector<double> heading;
   std::vector<double> forward_speed;
   std::vector<double> turn_rate;
-  double L = 0.0;              ///< L(x)
-  double L_dot = 0.0;          ///< L̇ = Σ w·u (= −Σ δ|u|² without speed limits)
+  double L = 0.0;      ///< L(x)
+  double L_dot = 0.0;  ///< L̇ = Σ w·u (= −Σ δ|u|² without speed limits)
 };
 
 /// Fills a TraceRow at state x (one evaluation of the closed loop).
@@ -64,7 +68,8 @@ TraceRow MakeTraceRow(ClosedLoopSystem& system, const Scenario& scenario, double
 
 struct SimulationResult {
   std::vector<TraceRow> rows;   ///< at the record interval, plus the final instant
-  RunSummary summary;           ///< measured at every integration step
+  RunSummary summary;           ///< measured at every integration step; commanded peaks at every
+                                ///< evaluation
   std::string stop_reason;      ///< "converged", "t_max", or why the run stopped early
   bool left_domain = false;     ///< an evaluation fell outside D (a step too large)
   std::size_t steps = 0;        ///< accepted integration steps

@@ -181,5 +181,50 @@ TEST(RunMonitorTest, RobotClearanceOverTheRun) {
   EXPECT_NEAR(*monitor.summary().min_obstacle_clearance, std::sqrt(94.18) - 2.2, kTol);
 }
 
+// The paper's prey holonomic, its hunter a unicycle with ℓ = 0.5 m (docs/MATH.md F): the prey's
+// peak is its largest |ż|, the hunter's its largest |v| = |ż · e(ψ)| and |ω| = |ż · e⊥(ψ)| / ℓ,
+// each over the instants fed; Add of a whole row and AddClosedLoop agree with Add per robot.
+TEST(CommandedPeakMonitorTest, HandComputedPeaks) {
+  Scenario s = testing::PaperScenario1();
+  s.shadowers[0].kinematics = Kinematics::kUnicycle;
+  s.shadowers[0].unicycle.look_ahead = 0.5;
+  CommandedPeakMonitor monitor(s);
+  monitor.Add(0, {3.0, 4.0}, 0.0);
+  monitor.Add(0, {1.0, 0.0}, 0.0);
+  monitor.Add(1, {0.0, 2.0}, M_PI / 2);   // straight ahead at 2 m/s
+  monitor.Add(1, {-1.5, 0.5}, M_PI / 2);  // v = 0.5, ω = 1.5 / 0.5 = 3
+  std::vector<CommandedPeak> peaks = monitor.peaks();
+  ASSERT_EQ(peaks.size(), 2u);
+  EXPECT_NEAR(peaks[0].speed, 5.0, kTol);
+  EXPECT_FALSE(peaks[0].turn_rate.has_value());
+  EXPECT_NEAR(peaks[1].speed, 2.0, kTol);
+  ASSERT_TRUE(peaks[1].turn_rate.has_value());
+  EXPECT_NEAR(*peaks[1].turn_rate, 3.0, kTol);
+
+  CommandedPeakMonitor rows(s);
+  rows.Add({{3.0, 4.0}, {0.0, 2.0}}, {0.0, M_PI / 2});
+  rows.Add({{1.0, 0.0}, {-1.5, 0.5}}, {123.0, M_PI / 2});  // a holonomic robot's heading unread
+  peaks = rows.peaks();
+  EXPECT_NEAR(peaks[0].speed, 5.0, kTol);
+  EXPECT_NEAR(peaks[1].speed, 2.0, kTol);
+  EXPECT_NEAR(*peaks[1].turn_rate, 3.0, kTol);
+
+  // x = (x, y, r, θ, ψ): the hunter at θ = π/2, ψ = 0, moving ṙ = 1 (along e(θ) = (0, 1)) and
+  // r θ̇ = 10 · 0.2 = 2 (along e⊥(θ) = (−1, 0)): ż = (−2, 1), v = −2, ω = 1 / 0.5 = 2. The prey's
+  // speed is |(0.6, 0.8)| = 1.
+  CommandedPeakMonitor loop(s);
+  loop.AddClosedLoop({25.0, 0.0, 10.0, M_PI / 2, 0.0}, {0.6, 0.8, 1.0, 0.2, 2.0});
+  peaks = loop.peaks();
+  EXPECT_NEAR(peaks[0].speed, 1.0, kTol);
+  EXPECT_NEAR(peaks[1].speed, 2.0, kTol);
+  EXPECT_NEAR(*peaks[1].turn_rate, 2.0, kTol);
+
+  // A holonomic hunter: |q̇|² = ṙ² + (r θ̇)².
+  CommandedPeakMonitor holonomic(testing::PaperScenario1());
+  holonomic.AddClosedLoop({25.0, 0.0, 10.0, 0.3}, {0.0, 0.0, 3.0, 0.4});
+  EXPECT_NEAR(holonomic.peaks()[1].speed, 5.0, kTol);
+  EXPECT_EQ(holonomic.peaks()[0].speed, 0.0);
+}
+
 }  // namespace
 }  // namespace mocam::core

@@ -1,18 +1,23 @@
 // The central simulator (common/core/simulator.h) on the paper's two scenarios and a
 // multi-robot scenario: L non-increasing along the run, convergence, obstacle clearance, the
-// CCL kept, and RK4's order-4 convergence to an adaptive DOPRI5 reference.
+// CCL kept, and RK4's order-4 convergence to an adaptive DOPRI5 reference; teams mixing holonomic
+// and unicycle robots with speed limits that bind (docs/MATH.md E, F), checked at every stage.
 
 #include "common/core/simulator.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <boost/numeric/odeint.hpp>
 #include <cmath>
 #include <cstdio>
 #include <string>
 #include <vector>
 
 #include "common/core/index.h"
+#include "common/core/kinematics.h"
+#include "common/core/speed_limits.h"
+#include "tests/support/mixed_teams.h"
 #include "tests/support/paper_scenarios.h"
 #include "tests/support/random_scenarios.h"
 
@@ -360,6 +365,245 @@ TEST_F(SimulatorTest, LeavingTheDomain) {
   }
   ASSERT_TRUE(dopri.summary.min_obstacle_clearance.has_value());
   EXPECT_GT(*dopri.summary.min_obstacle_clearance, 0.0);
+}
+
+// A mixed team with binding limits: seeded random scenario (speed limits on about 70 % of the
+// robots, every unicycle with a forward limit as a real one has), β > 0 so that runs stay in D.
+Scenario MixedTeam(testing::Random& rng) {
+  testing::RandomScenarioOptions o;
+  o.num_shadowees = rng.Int(1, 3);
+  o.num_shadowers = rng.Int(1, 4);
+  o.num_obstacles = rng.Int(0, 2);
+  o.speed_limits = true;
+  o.zero_beta_probability = 0.0;
+  Scenario s = testing::RandomScenario(rng, o);
+  testing::MakeMixed(rng, &s);
+  const auto forward_limit = [&rng](auto& robot) {
+    if (robot.kinematics == Kinematics::kUnicycle && !robot.max_speed) {
+      robot.max_speed = rng.Uniform(0.5, 3.0);
+    }
+  };
+  for (Shadowee& e : s.shadowees) forward_limit(e);
+  for (Shadower& r : s.shadowers) forward_limit(r);
+  s.integration.step_s = 0.01;
+  s.integration.t_max_s = 40.0;
+  s.integration.stop_when_converged = false;
+  return s;
+}
+
+// MakeTraceRow: a unicycle's heading, and the (v, ω) that move its control point at the row's
+// velocity; zeros for a holonomic robot.
+TEST_F(SimulatorTest, RowsOfUnicyclesCarryHeadingForwardSpeedAndTurnRate) {
+  testing::Random rng(401);
+  int unicycles = 0;
+  for (int n = 0; n < 5; ++n) {
+    Scenario s = MixedTeam(rng);
+    s.integration.t_max_s = 5.0;
+    const SimulationResult r = Simulate(s);
+    const StateLayout layout(s);
+    ASSERT_FALSE(r.left_domain) << r.stop_reason;
+    for (const TraceRow& row : r.rows) {
+      ASSERT_EQ(row.heading.size(), Idx(s.num_robots()));
+      ASSERT_EQ(row.forward_speed.size(), Idx(s.num_robots()));
+      ASSERT_EQ(row.turn_rate.size(), Idx(s.num_robots()));
+      for (int i = 0; i < s.num_robots(); ++i) {
+        if (!layout.is_unicycle(i)) {
+          EXPECT_EQ(row.heading[Idx(i)], 0.0);
+          EXPECT_EQ(row.forward_speed[Idx(i)], 0.0);
+          EXPECT_EQ(row.turn_rate[Idx(i)], 0.0);
+          continue;
+        }
+        ++unicycles;
+        const double psi = row.x[layout.heading(i)];
+        const double ell = BodyOf(s, i).unicycle->look_ahead;
+        EXPECT_EQ(row.heading[Idx(i)], psi);
+        const Vec2 z_dot = row.forward_speed[Idx(i)] * UnitVector(psi) +
+                           ell * row.turn_rate[Idx(i)] * UnitNormal(psi);
+        EXPECT_LE((z_dot - row.velocity[Idx(i)]).norm(),
+                  1e-13 * std::max(1.0, row.velocity[Idx(i)].norm()));
+      }
+    }
+  }
+  EXPECT_GT(unicycles, 100);
+}
+
+// What every closed-loop evaluation of a limited mixed team must satisfy, checked from dx/dt
+// (kinematics.h) rather than from the controller's scales: every robot's commanded velocity
+// within its limits, a unicycle's (v, ω) within v_max, ω_max and reproducing its control point's
+// velocity (and ψ̇ = ω), L̇ = Σ w·u ≤ 0, and each shadower's θ̇ the bearing rate of its
+// (scaled) shadowee. 1e-9 relative: far above rounding, far below any violation that matters.
+class CheckedLoop {
+ public:
+  CheckedLoop(const LyapunovFunction& L, ClosedLoopSystem* system)
+      : L_(L),
+        s_(L.scenario()),
+        layout_(L.scenario()),
+        system_(system),
+        speed_(Idx(s_.num_robots()), 0.0),
+        turn_(Idx(s_.num_robots()), 0.0),
+        reached_(Idx(s_.num_robots()), false) {}
+
+  void operator()(const StateVector& x, StateVector& dxdt, double /*t*/) {
+    double value = 0.0;
+    double L_dot = 0.0;
+    system_->Evaluate(x, &dxdt, &value, &L_dot);
+    ++evaluations_;
+    ASSERT_TRUE(std::isfinite(L_dot));
+    EXPECT_LE(L_dot, 0.0);
+    std::vector<Vec2> z_dot;
+    RobotVelocities(s_, x, dxdt, &z_dot);
+    std::vector<Vec2> z;
+    RobotPositions(s_, x, &z);
+    for (int i = 0; i < s_.num_robots(); ++i) {
+      const RobotBody body = BodyOf(s_, i);
+      const Vec2& zd = z_dot[Idx(i)];
+      if (i < s_.num_shadowees()) {
+        EXPECT_EQ(zd, system_->input()[Idx(i)]);
+      }
+      if (!layout_.is_unicycle(i)) {
+        speed_[Idx(i)] = std::max(speed_[Idx(i)], zd.norm());
+        if (body.max_speed) {
+          EXPECT_LE(zd.norm(), *body.max_speed * (1 + 1e-9)) << "robot " << i;
+          if (zd.norm() >= *body.max_speed * (1 - 1e-9)) reached_[Idx(i)] = true;
+        }
+        continue;
+      }
+      const double psi = x[layout_.heading(i)];
+      const double ell = body.unicycle->look_ahead;
+      const UnicycleCommand c = UnicycleCommandFor(zd, psi, ell);
+      // F: v e(ψ) + ℓ ω e⊥(ψ) = u, and the heading turns at ω.
+      EXPECT_LE((c.v * UnitVector(psi) + ell * c.omega * UnitNormal(psi) - zd).norm(),
+                1e-13 * std::max(1.0, zd.norm()));
+      EXPECT_NEAR(dxdt[layout_.heading(i)], c.omega, 1e-13 * std::max(1.0, std::abs(c.omega)));
+      speed_[Idx(i)] = std::max(speed_[Idx(i)], std::abs(c.v));
+      turn_[Idx(i)] = std::max(turn_[Idx(i)], std::abs(c.omega));
+      EXPECT_LE(std::abs(c.v), *body.max_speed * (1 + 1e-9)) << "robot " << i;
+      if (std::abs(c.v) >= *body.max_speed * (1 - 1e-9)) reached_[Idx(i)] = true;
+      if (body.unicycle->max_turn_rate) {
+        const double w_max = *body.unicycle->max_turn_rate;
+        EXPECT_LE(std::abs(c.omega), w_max * (1 + 1e-9)) << "robot " << i;
+        if (std::abs(c.omega) >= w_max * (1 - 1e-9)) reached_[Idx(i)] = true;
+      }
+    }
+    for (int j = 0; j < s_.num_shadowers(); ++j) {
+      // θ̇_j against the bearing rate of σ(j) from f_j: (ṗ · e⊥(β)) / ρ, β the bearing; they
+      // differ only by how far θ_j is off the bearing (|Δθ| |ṗ| / ρ).
+      const Shadower& sh = s_.shadowers[Idx(j)];
+      const Vec2 d = z[Idx(sh.chases)] - sh.focal_point;
+      const double beta = std::atan2(d.y(), d.x());
+      const Vec2& p_dot = z_dot[Idx(sh.chases)];
+      const double bearing_rate = p_dot.dot(UnitNormal(beta)) / d.norm();
+      const double off = std::abs(std::remainder(x[layout_.theta(j)] - beta, 2 * M_PI));
+      EXPECT_LE(std::abs(dxdt[layout_.theta(j)] - bearing_rate),
+                1e-12 * std::max(1.0, std::abs(bearing_rate)) + 2 * off * p_dot.norm() / d.norm());
+    }
+  }
+
+  const std::vector<double>& speed() const { return speed_; }
+  const std::vector<double>& turn() const { return turn_; }
+  const std::vector<bool>& reached() const { return reached_; }
+  std::size_t evaluations() const { return evaluations_; }
+
+ private:
+  const LyapunovFunction& L_;
+  const Scenario& s_;
+  StateLayout layout_;
+  ClosedLoopSystem* system_;
+  std::vector<double> speed_;
+  std::vector<double> turn_;
+  std::vector<bool> reached_;
+  std::size_t evaluations_ = 0;
+};
+
+// Seeded random mixed teams integrated by RK4 (h = 0.01, 40 s) with every stage checked
+// (CheckedLoop), and at every step: L non-increasing (to the RunMonitor's 1e-12 of max(1, L)),
+// its difference quotient against L̇ (2e-3 of max |L̇|, as for the recorded rows), the
+// CCL kept (RK4 integrates θ: its error, < 1e-6 m as for the random teams above). The run of
+// Simulate reports the same commanded peaks as the checked loop saw, within the limits.
+TEST_F(SimulatorTest, MixedTeamsWithBindingLimitsKeepLimitsLyapunovAndCcl) {
+  namespace odeint = boost::numeric::odeint;
+  testing::Random rng(402);
+  int binding_robots = 0;
+  int unicycles = 0;
+  double worst_quotient = 0.0;
+  double worst_ccl = 0.0;
+  for (int n = 0; n < 12; ++n) {
+    const Scenario s = MixedTeam(rng);
+    const LyapunovFunction L(s);
+    const StateLayout layout(s);
+    ClosedLoopSystem system(L);
+    CheckedLoop loop(L, &system);
+    odeint::runge_kutta4<StateVector> stepper;
+    StateVector x = InitialState(s);
+    std::vector<double> L_of_step;
+    std::vector<double> L_dot_of_step;
+    double max_L_dot = 0.0;
+    std::vector<Vec2> z;
+    const double h = s.integration.step_s;
+    const std::size_t steps = FixedStepCount(s.integration);
+    for (std::size_t k = 0; k <= steps; ++k) {
+      StateVector dxdt;
+      double value = 0.0;
+      double L_dot = 0.0;
+      system.Evaluate(x, &dxdt, &value, &L_dot);
+      L_of_step.push_back(value);
+      L_dot_of_step.push_back(L_dot);
+      max_L_dot = std::max(max_L_dot, std::abs(L_dot));
+      RobotPositions(s, x, &z);
+      const InstantMeasures m = Measure(L, z);
+      for (double d : m.ccl_deviation) worst_ccl = std::max(worst_ccl, d);
+      if (k == steps) break;
+      stepper.do_step(std::ref(loop), x, FixedStepTime(s.integration, k), h);
+      if (::testing::Test::HasFatalFailure()) return;
+    }
+    for (std::size_t k = 1; k < L_of_step.size(); ++k) {
+      EXPECT_LE(L_of_step[k] - L_of_step[k - 1], 1e-12 * std::max(1.0, L_of_step[k - 1]))
+          << "scenario " << n << " step " << k;
+    }
+    // The difference quotient over [t_k, t_{k+1}] is the mean of L̇ there (mean value theorem,
+    // up to RK4's error): within the range of L̇ at the two ends, to 2e-3 of max |L̇| for the
+    // variation between grid points. Where the limits of a quickly turning unicycle change on the
+    // scale of h, L̇(t_k) alone is not a good estimate of that mean, but the range is.
+    double worst = 0.0;
+    for (std::size_t k = 0; k + 1 < L_of_step.size(); ++k) {
+      const double quotient = (L_of_step[k + 1] - L_of_step[k]) / h;
+      const double lo = std::min(L_dot_of_step[k], L_dot_of_step[k + 1]);
+      const double hi = std::max(L_dot_of_step[k], L_dot_of_step[k + 1]);
+      const double outside = std::max({0.0, lo - quotient, quotient - hi});
+      worst = std::max(worst, outside);
+    }
+    EXPECT_LE(worst, 2e-3 * max_L_dot) << "scenario " << n;
+    worst_quotient = std::max(worst_quotient, worst / max_L_dot);
+
+    SimulationHooks hooks;
+    hooks.record = false;
+    const SimulationResult r = Simulate(s, hooks);
+    ASSERT_EQ(r.summary.commanded_peak.size(), Idx(s.num_robots()));
+    for (int i = 0; i < s.num_robots(); ++i) {
+      const CommandedPeak& peak = r.summary.commanded_peak[Idx(i)];
+      EXPECT_NEAR(peak.speed, loop.speed()[Idx(i)], 1e-12 * std::max(1.0, peak.speed));
+      if (layout.is_unicycle(i)) {
+        ++unicycles;
+        ASSERT_TRUE(peak.turn_rate.has_value());
+        EXPECT_NEAR(*peak.turn_rate, loop.turn()[Idx(i)], 1e-12 * std::max(1.0, *peak.turn_rate));
+      } else {
+        EXPECT_FALSE(peak.turn_rate.has_value());
+      }
+      const RobotBody body = BodyOf(s, i);
+      if (body.max_speed) {
+        EXPECT_LE(peak.speed, *body.max_speed * (1 + 1e-9));
+      }
+      if (loop.reached()[Idx(i)]) ++binding_robots;
+    }
+    EXPECT_LT(r.summary.max_ccl_deviation, 1e-6) << "scenario " << n;
+    EXPECT_FALSE(r.left_domain) << r.stop_reason;
+  }
+  EXPECT_GT(binding_robots, 12);  // limits bind for a good share of the robots
+  EXPECT_GT(unicycles, 8);
+  std::printf(
+      "mixed teams: %d robot limits reached, %d unicycles; |difference quotient - L_dot| <= "
+      "%.3g of max |L_dot| outside the range of L_dot; max CCL deviation %.3g m\n",
+      binding_robots, unicycles, worst_quotient, worst_ccl);
 }
 
 }  // namespace
