@@ -15,6 +15,14 @@ double HeadingOf(const StateLayout& layout, int robot, const StateVector& x) {
   return layout.is_unicycle(robot) ? x[layout.heading(robot)] : 0.0;
 }
 
+/// Whether a shadowee or shadower has any limit (docs/MATH.md E, F): a cheap test that spares
+/// the unlimited robots LimitsOf in the control loop.
+template <typename Robot>
+bool HasLimits(const Robot& robot) {
+  return robot.max_speed ||
+         (robot.kinematics == Kinematics::kUnicycle && robot.unicycle.max_turn_rate);
+}
+
 /// Positions of the robots in `robots` only; the others keep whatever they held.
 void PositionsOf(const Scenario& scenario, const StateLayout& layout,
                  const std::vector<int>& robots, const StateVector& x, std::vector<Vec2>* z) {
@@ -52,8 +60,8 @@ ControlInput RobotInput(const LyapunovFunction& L, int robot, const StateVector&
     const double L_r = grad[Idx(robot)].dot(e);
     out.w = L_r * e;
     out.u = -out.w.cwiseQuotient(s.gains.delta);
-    const VelocityLimits limits = LimitsOf(scenario, robot, HeadingOf(layout, robot, x));
-    if (limits.max_speed || limits.max_lateral_speed) {
+    if (HasLimits(s)) {
+      const VelocityLimits limits = LimitsOf(scenario, robot, HeadingOf(layout, robot, x));
       // E: the true velocity is s a + t, a = (v · e) e the radial part (1) uses and
       // t = r θ̇ e⊥ = (r / ρ)(u_σ · e⊥) e⊥ the tangential part the scaled shadowee sets.
       const Vec2 e_perp = UnitNormal(theta);
@@ -81,11 +89,11 @@ ControlInput RobotInput(const LyapunovFunction& L, int robot, const StateVector&
   out.u = -out.w.cwiseQuotient(s.gains.delta);
   // E: s_k = ShadoweeScale of its own limits and its chasers' loads b_j, taken one by one so
   // that the control loop does not allocate.
-  out.scale = ScaleWithin(LimitsOf(scenario, k, HeadingOf(layout, k, x)), out.u);
+  if (HasLimits(s)) out.scale = ScaleWithin(LimitsOf(scenario, k, HeadingOf(layout, k, x)), out.u);
   for (int j : L.Chasers(k)) {
+    if (!HasLimits(scenario.shadowers[Idx(j)])) continue;
     const int chaser = layout.shadower_robot(j);
     const VelocityLimits limits = LimitsOf(scenario, chaser, HeadingOf(layout, chaser, x));
-    if (!limits.max_speed && !limits.max_lateral_speed) continue;
     const double theta = x[layout.theta(j)];
     const Vec2 e_perp = UnitNormal(theta);
     const double rho = (p - scenario.shadowers[Idx(j)].focal_point).norm();

@@ -15,8 +15,10 @@ Vec2 ShadowerRates(const Shadower& s, double theta, const Vec2& u_own, const Vec
 
 void StateDerivative(const Scenario& scenario, const StateVector& x, const std::vector<Vec2>& u,
                      StateVector* dxdt) {
-  const StateLayout layout(scenario);
-  dxdt->resize(layout.size());
+  // The indices of (p, r, θ) do not depend on the headings: the holonomic layout, free to build
+  // at every evaluation, serves them; x holds headings only if there are unicycles.
+  const StateLayout layout(scenario.num_shadowees(), scenario.num_shadowers());
+  dxdt->resize(x.size());
   for (int k = 0; k < layout.num_shadowees(); ++k) {
     // (1): ẋ = u11, ẏ = u12.
     (*dxdt)[layout.p(k)] = u[Idx(k)].x();
@@ -30,19 +32,20 @@ void StateDerivative(const Scenario& scenario, const StateVector& x, const std::
     (*dxdt)[layout.r(j)] = rates.x();
     (*dxdt)[layout.theta(j)] = rates.y();
   }
-  if (layout.num_unicycles() == 0) return;
-  for (int i = 0; i < layout.num_robots(); ++i) {
-    if (!layout.is_unicycle(i)) continue;
+  if (x.size() == layout.size()) return;
+  const StateLayout full(scenario);
+  for (int i = 0; i < full.num_robots(); ++i) {
+    if (!full.is_unicycle(i)) continue;
     Vec2 z_dot = u[Idx(i)];
-    if (layout.is_shadower(i)) {
+    if (full.is_shadower(i)) {
       // q̇ = ṙ e(θ) + r θ̇ e⊥(θ): the control point's true velocity, not the input.
-      const int j = i - layout.num_shadowees();
-      const double theta = x[layout.theta(j)];
-      z_dot = (*dxdt)[layout.r(j)] * UnitVector(theta) +
-              x[layout.r(j)] * (*dxdt)[layout.theta(j)] * UnitNormal(theta);
+      const int j = i - full.num_shadowees();
+      const double theta = x[full.theta(j)];
+      z_dot = (*dxdt)[full.r(j)] * UnitVector(theta) +
+              x[full.r(j)] * (*dxdt)[full.theta(j)] * UnitNormal(theta);
     }
-    (*dxdt)[layout.heading(i)] =
-        HeadingRate(z_dot, x[layout.heading(i)], BodyOf(scenario, i).unicycle->look_ahead);
+    (*dxdt)[full.heading(i)] =
+        HeadingRate(z_dot, x[full.heading(i)], BodyOf(scenario, i).unicycle->look_ahead);
   }
 }
 
@@ -52,7 +55,7 @@ double HeadingRate(const Vec2& z_dot, double heading, double look_ahead) {
 
 void RobotVelocities(const Scenario& scenario, const StateVector& x, const StateVector& dxdt,
                      std::vector<Vec2>* v) {
-  const StateLayout layout(scenario);
+  const StateLayout layout(scenario.num_shadowees(), scenario.num_shadowers());  // (p, r, θ)
   v->resize(Idx(layout.num_robots()));
   for (int k = 0; k < layout.num_shadowees(); ++k) {
     (*v)[Idx(k)] = Vec2(dxdt[layout.p(k)], dxdt[layout.p(k) + 1]);

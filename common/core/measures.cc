@@ -136,6 +136,21 @@ void CommandedPeakMonitor::Add(const std::vector<Vec2>& z_dot, const std::vector
 }
 
 void CommandedPeakMonitor::AddClosedLoop(const StateVector& x, const StateVector& dxdt) {
+  if (layout_.num_unicycles() == 0) {
+    // The holonomic team, at every evaluation of the closed loop: squared speeds only.
+    for (int k = 0; k < layout_.num_shadowees(); ++k) {
+      const double vx = dxdt[layout_.p(k)];
+      const double vy = dxdt[layout_.p(k) + 1];
+      speed_sq_[Idx(k)] = std::max(speed_sq_[Idx(k)], vx * vx + vy * vy);
+    }
+    for (int j = 0; j < layout_.num_shadowers(); ++j) {
+      const double r_dot = dxdt[layout_.r(j)];
+      const double tangential = x[layout_.r(j)] * dxdt[layout_.theta(j)];  // r θ̇
+      double& speed_sq = speed_sq_[Idx(layout_.shadower_robot(j))];
+      speed_sq = std::max(speed_sq, r_dot * r_dot + tangential * tangential);  // e ⟂ e⊥
+    }
+    return;
+  }
   for (int k = 0; k < layout_.num_shadowees(); ++k) {
     const Vec2 p_dot(dxdt[layout_.p(k)], dxdt[layout_.p(k) + 1]);
     if (layout_.is_unicycle(k)) {

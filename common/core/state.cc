@@ -80,10 +80,15 @@ StateVector PositionState(const Scenario& scenario) {
 
 StateLayout::StateLayout(const Scenario& scenario)
     : StateLayout(scenario.num_shadowees(), scenario.num_shadowers()) {
-  for (int i = 0; i < num_robots(); ++i) {
-    if (BodyOf(scenario, i).kinematics != Kinematics::kUnicycle) continue;
+  // Built at every evaluation of the closed loop: read the kinematics directly, not BodyOf.
+  const auto add = [this](int robot, Kinematics kinematics) {
+    if (kinematics != Kinematics::kUnicycle) return;
     if (heading_slot_.empty()) heading_slot_.assign(Idx(num_robots()), -1);
-    heading_slot_[Idx(i)] = num_unicycles_++;
+    heading_slot_[Idx(robot)] = num_unicycles_++;
+  };
+  for (int k = 0; k < num_shadowees_; ++k) add(k, scenario.shadowees[Idx(k)].kinematics);
+  for (int j = 0; j < num_shadowers_; ++j) {
+    add(shadower_robot(j), scenario.shadowers[Idx(j)].kinematics);
   }
 }
 
@@ -121,7 +126,8 @@ StateVector InitialState(const Scenario& scenario) {
 }
 
 void RobotPositions(const Scenario& scenario, const StateVector& x, std::vector<Vec2>* z) {
-  const StateLayout layout(scenario);
+  // The indices of (p, r, θ) do not depend on the headings: the holonomic layout is free to build.
+  const StateLayout layout(scenario.num_shadowees(), scenario.num_shadowers());
   z->resize(static_cast<std::size_t>(layout.num_robots()));
   for (int k = 0; k < layout.num_shadowees(); ++k) {
     (*z)[static_cast<std::size_t>(k)] = Vec2(x[layout.p(k)], x[layout.p(k) + 1]);
