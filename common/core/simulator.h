@@ -59,7 +59,7 @@ struct TraceRow {
   std::vector<double> forward_speed;
   std::vector<double> turn_rate;
   double L = 0.0;      ///< L(x)
-  double L_dot = 0.0;  ///< L̇ = Σ w·u (= −Σ δ|u|² without speed limits)
+  double L_dot = 0.0;  ///< L̇ = Σ w·u = −Σ s δ|v|² (docs/MATH.md E)
 };
 
 /// Fills a TraceRow at state x (one evaluation of the closed loop).

@@ -57,7 +57,7 @@ struct ChaserLoad {
 double ShadoweeScale(const VelocityLimits& own, const Vec2& v,
                      const std::vector<ChaserLoad>& chasers);
 
-/// The scale s ∈ (0, 1] of a shadower: the largest s with g_j(s a + t) ≤ 1, where a is its
+/// The scale s ∈ [0, 1] of a shadower: the largest s with g_j(s a + t) ≤ 1, where a is its
 /// unscaled radial velocity (v_j · e(θ_j)) e(θ_j) and t = r_j θ̇_j e⊥(θ_j) the tangential velocity
 /// its (scaled) shadowee gives it. When t alone exceeds the limits (possible only with stale
 /// inputs in real time) the scale is 0.
