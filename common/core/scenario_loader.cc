@@ -24,13 +24,18 @@ const Keys kTopLevelKeys = {"version",        "name",      "description", "eta",
                             "capture_radius", "defaults",  "integration", "run",
                             "shadowees",      "shadowers", "obstacles"};
 const Keys kRunKeys = {"mode", "control_rate_hz", "time_scale", "stale_timeout_ms"};
-const Keys kDefaultsKeys = {"gains", "safety_radius", "target_radius", "max_speed"};
+const Keys kDefaultsKeys = {"gains",      "safety_radius", "target_radius", "max_speed",
+                            "kinematics", "look_ahead",    "max_turn_rate"};
 const Keys kIntegrationKeys = {
     "method", "step", "t_max", "record_interval", "abs_tol", "rel_tol", "stop_when_converged"};
-const Keys kShadoweeKeys = {"id",    "position",      "target",   "target_radius",
-                            "gains", "safety_radius", "max_speed"};
-const Keys kShadowerKeys = {"id",    "focal_point", "chases",        "r",
-                            "theta", "gains",       "safety_radius", "max_speed"};
+const Keys kShadoweeKeys = {"id",         "position",      "target",    "target_radius",
+                            "gains",      "safety_radius", "max_speed", "kinematics",
+                            "look_ahead", "max_turn_rate", "heading"};
+const Keys kShadowerKeys = {"id",         "focal_point", "chases",        "r",
+                            "theta",      "gains",       "safety_radius", "max_speed",
+                            "kinematics", "look_ahead",  "max_turn_rate", "heading"};
+/// Keys that only a unicycle robot may carry (docs/MATH.md F).
+const Keys kUnicycleKeys = {"look_ahead", "max_turn_rate", "heading"};
 const Keys kObstacleKeys = {"id", "center", "radius"};
 const Keys kShadowerGainKeys = {"alpha", "beta", "gamma", "delta"};
 const Keys kShadoweeGainKeys = {"alpha", "beta", "delta"};
@@ -41,6 +46,9 @@ struct Defaults {
   double safety_radius = 0.0;  ///< m
   double target_radius = 0.5;  ///< m, shadowees only
   std::optional<double> max_speed;
+  Kinematics kinematics = Kinematics::kHolonomic;
+  std::optional<double> look_ahead;     ///< ℓ, m; read by unicycle robots only
+  std::optional<double> max_turn_rate;  ///< ω_max, rad/s; read by unicycle robots only
 };
 
 class Parser : public StrictYamlReader {
@@ -197,6 +205,17 @@ class Parser : public StrictYamlReader {
     if (const YAML::Node v = Get(n, "max_speed"); v.IsDefined()) {
       d.max_speed = Number(v, "defaults.max_speed", Bound::kPositive);
     }
+    if (const YAML::Node v = Get(n, "kinematics"); v.IsDefined()) {
+      d.kinematics = ReadKinematics(v, "defaults.kinematics");
+    }
+    // Unicycle values in defaults are the team's body; holonomic robots do not read them, so a
+    // mixed team can name its unicycles' look-ahead once.
+    if (const YAML::Node v = Get(n, "look_ahead"); v.IsDefined()) {
+      d.look_ahead = Number(v, "defaults.look_ahead", Bound::kPositive);
+    }
+    if (const YAML::Node v = Get(n, "max_turn_rate"); v.IsDefined()) {
+      d.max_turn_rate = Number(v, "defaults.max_turn_rate", Bound::kPositive);
+    }
     return d;
   }
 
@@ -272,6 +291,47 @@ class Parser : public StrictYamlReader {
     }
   }
 
+  Kinematics ReadKinematics(const YAML::Node& n, const std::string& path) const {
+    const std::string kinematics = Text(n, path);
+    if (kinematics == "holonomic") return Kinematics::kHolonomic;
+    if (kinematics == "unicycle") return Kinematics::kUnicycle;
+    Fail(path, Printable(kinematics), "must be one of: holonomic, unicycle");
+  }
+
+  /// kinematics and the unicycle body (docs/MATH.md F), common to both kinds of robot.
+  void ReadBody(const YAML::Node& n, const std::string& path, const Defaults& defaults,
+                Kinematics* kinematics, UnicycleBody* body) const {
+    *kinematics = defaults.kinematics;
+    if (const YAML::Node v = Get(n, "kinematics"); v.IsDefined()) {
+      *kinematics = ReadKinematics(v, Child(path, "kinematics"));
+    }
+    if (*kinematics == Kinematics::kHolonomic) {
+      for (const std::string& key : kUnicycleKeys) {
+        if (const YAML::Node v = Get(n, key); v.IsDefined()) {
+          Fail(Child(path, key), Render(v),
+               "only a unicycle robot has it (kinematics: unicycle); this robot is holonomic");
+        }
+      }
+      return;
+    }
+    if (const YAML::Node v = Get(n, "look_ahead"); v.IsDefined()) {
+      body->look_ahead = Number(v, Child(path, "look_ahead"), Bound::kPositive);
+    } else if (defaults.look_ahead) {
+      body->look_ahead = *defaults.look_ahead;
+    } else {
+      Fail(Child(path, "look_ahead"), "",
+           "required key is missing for a unicycle robot: the distance l > 0 (m) of its control "
+           "point ahead of its wheel axle (docs/MATH.md F); or set defaults.look_ahead");
+    }
+    body->max_turn_rate = defaults.max_turn_rate;
+    if (const YAML::Node v = Get(n, "max_turn_rate"); v.IsDefined()) {
+      body->max_turn_rate = Number(v, Child(path, "max_turn_rate"), Bound::kPositive);
+    }
+    if (const YAML::Node v = Get(n, "heading"); v.IsDefined()) {
+      body->heading = Number(v, Child(path, "heading"), Bound::kAny);
+    }
+  }
+
   Shadowee ReadShadowee(const YAML::Node& n, const std::string& path, const Defaults& defaults) {
     ExpectMap(n, path, kShadoweeKeys, "a shadowee");
     Shadowee e;
@@ -287,6 +347,7 @@ class Parser : public StrictYamlReader {
       ReadGains(v, Child(path, "gains"), &e.gains, /*is_shadower=*/false, /*is_defaults=*/false);
     }
     ReadRobotCommon(n, path, defaults, &e.safety_radius, &e.max_speed);
+    ReadBody(n, path, defaults, &e.kinematics, &e.unicycle);
     return e;
   }
 
@@ -320,6 +381,7 @@ class Parser : public StrictYamlReader {
       ReadGains(v, Child(path, "gains"), &h.gains, /*is_shadower=*/true, /*is_defaults=*/false);
     }
     ReadRobotCommon(n, path, defaults, &h.safety_radius, &h.max_speed);
+    ReadBody(n, path, defaults, &h.kinematics, &h.unicycle);
     return h;
   }
 

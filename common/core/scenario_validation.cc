@@ -60,6 +60,7 @@ class Validator {
     CheckShadowers();
     CheckObstacles();
     CheckUniqueIds();
+    CheckBodies();
     BuildRobots();
     CheckFocalPointsAndCcl();
     CheckInitialObstacles();
@@ -190,6 +191,37 @@ class Validator {
              "duplicate obstacle id, already used by " + it->second +
                  "; ids must be unique among obstacles");
       }
+    }
+  }
+
+  // docs/MATH.md F: a unicycle's body lies within ℓ of its control point z, the point the law
+  // keeps clear of obstacles and robots; its safety radius d must therefore cover ℓ.
+  void CheckBody(Kinematics kinematics, const UnicycleBody& body, double safety_radius,
+                 const std::string& path) const {
+    if (kinematics == Kinematics::kHolonomic) return;
+    if (kinematics != Kinematics::kUnicycle) {
+      Fail(path + ".kinematics", std::to_string(static_cast<int>(kinematics)),
+           "must be one of: holonomic, unicycle");
+    }
+    Check(body.look_ahead, Bound::kPositive, path + ".look_ahead");
+    if (body.max_turn_rate) Check(*body.max_turn_rate, Bound::kPositive, path + ".max_turn_rate");
+    if (body.heading) Check(*body.heading, Bound::kAny, path + ".heading");
+    if (!(safety_radius >= body.look_ahead)) {
+      Fail(path + ".safety_radius", FormatNumber(safety_radius),
+           "must be >= look_ahead = " + FormatNumber(body.look_ahead) +
+               " for a unicycle robot: its body lies within look_ahead of its control point, "
+               "whose clearance the law keeps (docs/MATH.md F)");
+    }
+  }
+
+  void CheckBodies() const {
+    for (std::size_t k = 0; k < s_.shadowees.size(); ++k) {
+      const Shadowee& e = s_.shadowees[k];
+      CheckBody(e.kinematics, e.unicycle, e.safety_radius, Indexed("shadowees", k));
+    }
+    for (std::size_t j = 0; j < s_.shadowers.size(); ++j) {
+      const Shadower& h = s_.shadowers[j];
+      CheckBody(h.kinematics, h.unicycle, h.safety_radius, Indexed("shadowers", j));
     }
   }
 

@@ -24,6 +24,15 @@ void WriteGains(std::ostringstream& out, const Gains& g, bool with_gamma) {
   out << ", delta: " << Pair(g.delta) << "}\n";
 }
 
+/// kinematics and the unicycle body; nothing for a holonomic robot, whose file stays as before.
+void WriteBody(std::ostringstream& out, Kinematics kinematics, const UnicycleBody& body) {
+  if (kinematics != Kinematics::kUnicycle) return;
+  out << "    kinematics: unicycle\n"
+      << "    look_ahead: " << Num(body.look_ahead) << "\n";
+  if (body.max_turn_rate) out << "    max_turn_rate: " << Num(*body.max_turn_rate) << "\n";
+  if (body.heading) out << "    heading: " << Num(*body.heading) << "\n";
+}
+
 }  // namespace
 
 std::string ScenarioToYaml(const Scenario& s) {
@@ -56,6 +65,7 @@ std::string ScenarioToYaml(const Scenario& s) {
     WriteGains(out, e.gains, false);
     out << "    safety_radius: " << Num(e.safety_radius) << "\n";
     if (e.max_speed) out << "    max_speed: " << Num(*e.max_speed) << "\n";
+    WriteBody(out, e.kinematics, e.unicycle);
   }
   if (!s.shadowers.empty()) out << "shadowers:\n";
   for (const Shadower& h : s.shadowers) {
@@ -67,6 +77,7 @@ std::string ScenarioToYaml(const Scenario& s) {
     WriteGains(out, h.gains, true);
     out << "    safety_radius: " << Num(h.safety_radius) << "\n";
     if (h.max_speed) out << "    max_speed: " << Num(*h.max_speed) << "\n";
+    WriteBody(out, h.kinematics, h.unicycle);
   }
   if (!s.obstacles.empty()) out << "obstacles:\n";
   for (const Obstacle& o : s.obstacles) {

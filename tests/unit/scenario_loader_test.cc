@@ -320,6 +320,131 @@ TEST(ScenarioLoaderTest, DefaultsBlockAppliesAndRobotsOverridePartially) {
   EXPECT_EQ(o.shadowees[0].gains.alpha, 2.0);  // the shadowee keeps the defaults
 }
 
+// ---------------------------------------------------------------------------------------------
+// Unicycle robots (docs/MATH.md F): kinematics, look_ahead, max_turn_rate, heading.
+
+/// kMinimal with `keys` (lines of 4-space indented keys) added to the shadower.
+std::string WithShadowerKeys(const std::string& keys) {
+  std::string text = kMinimal;
+  text.replace(text.find("    r: 10\n"), 10, "    r: 10\n" + keys);
+  return text;
+}
+
+TEST(ScenarioLoaderTest, KinematicsIsHolonomicUnlessSaid) {
+  const Scenario s = LoadScenarioString(kMinimal, "");
+  EXPECT_EQ(s.shadowees[0].kinematics, Kinematics::kHolonomic);
+  EXPECT_EQ(s.shadowers[0].kinematics, Kinematics::kHolonomic);
+  const Scenario h = LoadScenarioString(WithShadowerKeys("    kinematics: holonomic\n"), "");
+  EXPECT_EQ(h.shadowers[0].kinematics, Kinematics::kHolonomic);
+}
+
+TEST(ScenarioLoaderTest, UnicycleKeysAreRead) {
+  const Scenario s = LoadScenarioString(
+      WithShadowerKeys("    kinematics: unicycle\n    look_ahead: 0.2\n    safety_radius: 0.3\n"
+                       "    max_speed: 1.5\n    max_turn_rate: 2\n    heading: -3\n"),
+      "");
+  const Shadower& h = s.shadowers[0];
+  EXPECT_EQ(h.kinematics, Kinematics::kUnicycle);
+  EXPECT_EQ(h.unicycle.look_ahead, 0.2);
+  EXPECT_EQ(h.unicycle.max_turn_rate, std::optional<double>(2.0));
+  EXPECT_EQ(h.unicycle.heading, std::optional<double>(-3.0));
+  EXPECT_EQ(h.max_speed, std::optional<double>(1.5));
+  EXPECT_EQ(s.shadowees[0].kinematics, Kinematics::kHolonomic);
+
+  // max_turn_rate and heading are optional: no turn-rate limit, heading from the first input.
+  const Scenario bare = LoadScenarioString(
+      WithShadowerKeys("    kinematics: unicycle\n    look_ahead: 0.2\n    safety_radius: 0.2\n"),
+      "");
+  EXPECT_FALSE(bare.shadowers[0].unicycle.max_turn_rate.has_value());
+  EXPECT_FALSE(bare.shadowers[0].unicycle.heading.has_value());
+}
+
+TEST(ScenarioLoaderTest, DefaultsCarryTheUnicycleBodyForUnicyclesOnly) {
+  const std::string text = std::string(kMinimal) + R"(defaults:
+  kinematics: unicycle
+  look_ahead: 0.1
+  max_turn_rate: 1.5
+  safety_radius: 0.4
+)";
+  const Scenario s = LoadScenarioString(text, "");
+  for (const Kinematics k : {s.shadowees[0].kinematics, s.shadowers[0].kinematics}) {
+    EXPECT_EQ(k, Kinematics::kUnicycle);
+  }
+  EXPECT_EQ(s.shadowers[0].unicycle.look_ahead, 0.1);
+  EXPECT_EQ(s.shadowees[0].unicycle.max_turn_rate, std::optional<double>(1.5));
+
+  // A robot that says holonomic ignores the default body; its own look_ahead overrides it.
+  std::string mixed = text;
+  mixed.replace(mixed.find("    target: [20, 25]\n"), 21,
+                "    target: [20, 25]\n    kinematics: holonomic\n");
+  mixed.replace(mixed.find("    r: 10\n"), 10, "    r: 10\n    look_ahead: 0.3\n");
+  const Scenario m = LoadScenarioString(mixed, "");
+  EXPECT_EQ(m.shadowees[0].kinematics, Kinematics::kHolonomic);
+  EXPECT_EQ(m.shadowers[0].unicycle.look_ahead, 0.3);
+  EXPECT_EQ(m.shadowers[0].unicycle.max_turn_rate, std::optional<double>(1.5));
+}
+
+TEST(ScenarioLoaderTest, UnicycleRulesNameKeyValueAndRule) {
+  struct Case {
+    std::string keys;  ///< added to the shadower of kMinimal
+    std::string key_path;
+    std::string value;
+    std::string rule_starts;
+  };
+  const std::string uni = "    kinematics: unicycle\n";
+  const std::vector<Case> cases = {
+      {"    kinematics: mecanum\n", "shadowers[0].kinematics", "mecanum",
+       "must be one of: holonomic, unicycle"},
+      {uni + "    safety_radius: 1\n", "shadowers[0].look_ahead", "",
+       "required key is missing for a unicycle robot"},
+      {uni + "    look_ahead: 0\n", "shadowers[0].look_ahead", "0", "must be > 0"},
+      {uni + "    look_ahead: -0.1\n", "shadowers[0].look_ahead", "-0.1", "must be > 0"},
+      {uni + "    look_ahead: 0.2\n    safety_radius: 0.2\n    max_turn_rate: 0\n",
+       "shadowers[0].max_turn_rate", "0", "must be > 0"},
+      {uni + "    look_ahead: 0.2\n    safety_radius: 0.2\n    heading: .inf\n",
+       "shadowers[0].heading", ".inf", "must be finite"},
+      {uni + "    look_ahead: 0.2\n    safety_radius: 0.19\n", "shadowers[0].safety_radius", "0.19",
+       "must be >= look_ahead = 0.2 for a unicycle robot"},
+      {uni + "    look_ahead: 0.2\n", "shadowers[0].safety_radius", "0",
+       "must be >= look_ahead = 0.2 for a unicycle robot"},
+      {"    look_ahead: 0.2\n", "shadowers[0].look_ahead", "0.2",
+       "only a unicycle robot has it (kinematics: unicycle); this robot is holonomic"},
+      {"    kinematics: holonomic\n    max_turn_rate: 1\n", "shadowers[0].max_turn_rate", "1",
+       "only a unicycle robot has it"},
+      {"    heading: 0\n", "shadowers[0].heading", "0", "only a unicycle robot has it"},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.keys);
+    const ScenarioError e = LoadError(WithShadowerKeys(c.keys));
+    EXPECT_EQ(e.key_path(), c.key_path);
+    EXPECT_EQ(e.value(), c.value);
+    EXPECT_EQ(e.rule().rfind(c.rule_starts, 0), 0u) << e.rule();
+    EXPECT_GT(e.where().line, 0);
+  }
+}
+
+TEST(ScenarioLoaderTest, UnicycleRuleOnAShadoweeAndInDefaults) {
+  std::string shadowee = kMinimal;
+  shadowee.replace(shadowee.find("    target: [20, 25]\n"), 21,
+                   "    target: [20, 25]\n    heading: 1\n");
+  EXPECT_EQ(LoadError(shadowee).key_path(), "shadowees[0].heading");
+  const ScenarioError d = LoadError(std::string(kMinimal) + "defaults: {look_ahead: 0}\n");
+  EXPECT_EQ(d.key_path(), "defaults.look_ahead");
+  EXPECT_EQ(d.rule(), "must be > 0");
+  // heading is a robot's initial state, not a team value.
+  const ScenarioError h = LoadError(std::string(kMinimal) + "defaults: {heading: 0}\n");
+  EXPECT_EQ(h.key_path(), "defaults.heading");
+  EXPECT_EQ(h.rule().rfind("unknown key", 0), 0u) << h.rule();
+}
+
+TEST(ScenarioLoaderTest, SafetyRadiusRuleIsReportedAtTheSafetyRadius) {
+  const ScenarioError e = LoadError(
+      WithShadowerKeys("    kinematics: unicycle\n    look_ahead: 0.2\n    safety_radius: 0.1\n"),
+      "body.yaml");
+  EXPECT_EQ(e.where().line, 14);  // "    safety_radius: 0.1"
+  EXPECT_EQ(e.where().column, 20);
+}
+
 TEST(ScenarioLoaderTest, DeltaIsAScalarOrAPair) {
   std::string scalar = kMinimal;
   scalar.replace(scalar.find("    r: 10\n"), 10, "    r: 10\n    gains: {delta: 3.5}\n");
@@ -619,6 +744,33 @@ TEST(ValidateScenarioTest, ChecksEveryRangeRule) {
          s->obstacles.push_back({"rock", {-50, -50}, -1});
        },
        "obstacles[0].radius", "must be >= 0"},
+      {[](Scenario* s) {
+         s->shadowers[0].kinematics = Kinematics::kUnicycle;
+         s->shadowers[0].safety_radius = 1;
+         s->shadowers[0].unicycle.look_ahead = 0;
+       },
+       "shadowers[0].look_ahead", "must be > 0"},
+      {[](Scenario* s) {
+         s->shadowees[0].kinematics = Kinematics::kUnicycle;
+         s->shadowees[0].safety_radius = 1;
+         s->shadowees[0].unicycle.max_turn_rate = -1.0;
+       },
+       "shadowees[0].max_turn_rate", "must be > 0"},
+      {[nan](Scenario* s) {
+         s->shadowees[0].kinematics = Kinematics::kUnicycle;
+         s->shadowees[0].safety_radius = 1;
+         s->shadowees[0].unicycle.heading = nan;
+       },
+       "shadowees[0].heading", "must be finite"},
+      {[](Scenario* s) {
+         s->shadowers[0].kinematics = Kinematics::kUnicycle;
+         s->shadowers[0].safety_radius = 0.05;
+       },
+       "shadowers[0].safety_radius",
+       "must be >= look_ahead = 0.1 for a unicycle robot: its body lies within look_ahead of its "
+       "control point, whose clearance the law keeps (docs/MATH.md F)"},
+      {[](Scenario* s) { s->shadowers[0].kinematics = static_cast<Kinematics>(7); },
+       "shadowers[0].kinematics", "must be one of: holonomic, unicycle"},
   };
   for (std::size_t i = 0; i < cases.size(); ++i) {
     SCOPED_TRACE("case " + std::to_string(i) + ": " + cases[i].key_path);

@@ -1,0 +1,13 @@
+# expect: shadowees[0].heading = 1.57: only a unicycle robot has it (kinematics: unicycle); this robot is holonomic
+version: 1
+name: bad-example
+shadowees:
+  - id: prey
+    position: [25, 0]
+    target: [20, 25]
+    heading: 1.57
+shadowers:
+  - id: hunter
+    focal_point: [0, 0]
+    chases: prey
+    r: 10

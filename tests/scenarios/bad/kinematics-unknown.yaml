@@ -1,0 +1,13 @@
+# expect: shadowers[0].kinematics = mecanum: must be one of: holonomic, unicycle
+version: 1
+name: bad-example
+shadowees:
+  - id: prey
+    position: [25, 0]
+    target: [20, 25]
+shadowers:
+  - id: hunter
+    focal_point: [0, 0]
+    chases: prey
+    r: 10
+    kinematics: mecanum
