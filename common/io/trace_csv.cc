@@ -38,6 +38,7 @@ std::vector<std::string_view> SplitCells(std::string_view line) {
 
 std::vector<std::string> TraceColumnNames(const core::LyapunovFunction& L) {
   const core::Scenario& s = L.scenario();
+  const core::StateLayout layout(s);
   std::vector<std::string> names{"t"};
   for (int i = 0; i < s.num_robots(); ++i) {
     const std::string& id = core::RobotId(s, i);
@@ -45,6 +46,9 @@ std::vector<std::string> TraceColumnNames(const core::LyapunovFunction& L) {
     if (i >= s.num_shadowees()) {
       names.push_back(id + ".r");
       names.push_back(id + ".theta");
+    }
+    if (layout.is_unicycle(i)) {
+      for (const char* c : {".heading", ".v", ".omega"}) names.push_back(id + c);
     }
   }
   for (const char* c : {"L", "Ldot", "Ldot_dq"}) names.emplace_back(c);
@@ -107,8 +111,13 @@ void TraceCsvWriter::CheckStream(const char* what) const {
 void TraceCsvWriter::Append(const core::TraceRow& row) {
   const core::Scenario& s = L_.scenario();
   const std::size_t robots = core::Idx(s.num_robots());
+  // A team without unicycles leaves heading, v and ω unread, so producers need not fill them.
+  const bool unicycle_columns_filled =
+      layout_.num_unicycles() == 0 ||
+      (row.heading.size() == robots && row.forward_speed.size() == robots &&
+       row.turn_rate.size() == robots);
   if (row.x.size() != layout_.size() || row.position.size() != robots ||
-      row.velocity.size() != robots || row.input.size() != robots) {
+      row.velocity.size() != robots || row.input.size() != robots || !unicycle_columns_filled) {
     throw std::invalid_argument("TraceCsvWriter::Append: the row does not hold every robot of " +
                                 s.name);
   }
@@ -123,6 +132,11 @@ void TraceCsvWriter::Append(const core::TraceRow& row) {
       const int j = i - s.num_shadowees();
       AppendCell(row.x[layout_.r(j)], &line_);
       AppendCell(row.x[layout_.theta(j)], &line_);
+    }
+    if (layout_.is_unicycle(i)) {
+      AppendCell(row.heading[core::Idx(i)], &line_);
+      AppendCell(row.forward_speed[core::Idx(i)], &line_);
+      AppendCell(row.turn_rate[core::Idx(i)], &line_);
     }
   }
   AppendCell(row.L, &line_);

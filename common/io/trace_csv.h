@@ -6,7 +6,8 @@
 ///
 /// Columns, in this order, robots in scenario order (shadowees, then shadowers):
 ///   t;
-///   per robot <id>.x,<id>.y,<id>.vx,<id>.vy, and for a shadower also <id>.r,<id>.theta;
+///   per robot <id>.x,<id>.y,<id>.vx,<id>.vy, for a shadower also <id>.r,<id>.theta, and for a
+///   unicycle also <id>.heading,<id>.v,<id>.omega (ψ, forward speed, turn rate; docs/MATH.md F);
 ///   L, Ldot (L̇ = Σ w·u, = −Σ δ|u|² of (6)), Ldot_dq ((L_n − L_{n−1}) / (t_n − t_{n−1}), empty on
 ///   the first row);
 ///   the measures of docs/MATH.md D (core::Measure): <id>.ccl per shadower, <id>.capture_dist per
@@ -52,7 +53,8 @@ class TraceCsvWriter {
 
   /// Writes the row of one instant. Rows must come in increasing time; Ldot_dq is left empty on
   /// the first row and when t does not increase. `row` must hold every robot (x, position,
-  /// velocity and input sized for the scenario), else std::invalid_argument. Throws IoError when
+  /// velocity and input sized for the scenario; heading, forward_speed and turn_rate too when the
+  /// scenario has a unicycle), else std::invalid_argument. Throws IoError when
   /// the stream fails.
   void Append(const core::TraceRow& row);
 

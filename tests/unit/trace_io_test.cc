@@ -12,9 +12,11 @@
 #include <string>
 #include <vector>
 
+#include "common/core/index.h"
 #include "common/core/measures.h"
 #include "common/core/scenario_validation.h"
 #include "common/core/simulator.h"
+#include "common/core/state.h"
 #include "common/io/io_error.h"
 #include "common/io/number_text.h"
 #include "common/io/trace_csv.h"
@@ -206,6 +208,13 @@ void ExpectExactRoundTrip(const Scenario& s, const std::vector<TraceRow>& rows) 
       ExpectBits(table, id + ".theta",
                  column([&](const TraceRow& r) { return r.x[layout.theta(j)]; }));
     }
+    if (layout.is_unicycle(i)) {
+      ExpectBits(table, id + ".heading", column([u](const TraceRow& r) { return r.heading[u]; }));
+      ExpectBits(table, id + ".v", column([u](const TraceRow& r) { return r.forward_speed[u]; }));
+      ExpectBits(table, id + ".omega", column([u](const TraceRow& r) { return r.turn_rate[u]; }));
+    } else {
+      EXPECT_FALSE(table.Has(id + ".heading"));
+    }
   }
   std::vector<core::InstantMeasures> m;
   for (const TraceRow& row : rows) m.push_back(core::Measure(L, row.position));
@@ -294,6 +303,101 @@ TEST(TraceRoundTrip, AwkwardNumbersAreBitExact) {
   ExpectBits(table, "shadowee.uy", {awkward[6]});
   ExpectBits(table, "shadower.ux", {awkward[7]});
   ExpectBits(table, "shadower.uy", {-awkward[3]});
+}
+
+/// Paper scenario 2 with the shadowee (0) and the shadower (1) made unicycles as `unicycles` says.
+Scenario WithUnicycles(std::vector<bool> unicycles) {
+  Scenario s = testing::PaperScenario2();
+  const auto make = [](auto* robot) {
+    robot->kinematics = core::Kinematics::kUnicycle;
+    robot->unicycle.look_ahead = 0.1;
+    robot->safety_radius = 0.1;
+  };
+  if (unicycles[0]) make(&s.shadowees[0]);
+  if (unicycles[1]) make(&s.shadowers[0]);
+  core::ValidateScenario(s);
+  return s;
+}
+
+/// The holonomic run's rows given the state layout of `s` (its unicycles' headings appended to x)
+/// and per-robot heading, v and ω that differ per robot and row, including awkward numbers.
+std::vector<TraceRow> WithUnicycleColumns(const Scenario& s, std::vector<TraceRow> rows) {
+  const core::StateLayout layout(s);
+  for (std::size_t n = 0; n < rows.size(); ++n) {
+    TraceRow& row = rows[n];
+    const double t = static_cast<double>(n);
+    row.heading.assign(2, 0.0);
+    row.forward_speed.assign(2, 0.0);
+    row.turn_rate.assign(2, 0.0);
+    for (int i = 0; i < 2; ++i) {
+      if (!layout.is_unicycle(i)) continue;
+      const auto u = core::Idx(i);
+      row.heading[u] = -3.0 + 0.37 * t + i / 3.0;
+      row.forward_speed[u] = 0.26 * std::sin(t) + 1e-17 * i;
+      row.turn_rate[u] = n == 1 ? 5e-324 : -1.82 / (t + 1.0 + i);
+      row.x.push_back(row.heading[u]);
+    }
+    EXPECT_EQ(row.x.size(), layout.size());
+  }
+  return rows;
+}
+
+TEST(TraceColumns, UnicycleAddsHeadingVOmegaAfterItsState) {
+  // clang-format off
+  const Names expected{
+      "t",
+      "shadowee.x", "shadowee.y", "shadowee.vx", "shadowee.vy",
+      "shadower.x", "shadower.y", "shadower.vx", "shadower.vy", "shadower.r", "shadower.theta",
+      "shadower.heading", "shadower.v", "shadower.omega",
+      "L", "Ldot", "Ldot_dq"};
+  // clang-format on
+  const Names names = TraceColumnNames(WithUnicycles({false, true}));
+  ASSERT_EQ(names.size(), 26u);
+  EXPECT_EQ(Names(names.begin(), names.begin() + 17), expected);
+  const Names both = TraceColumnNames(WithUnicycles({true, true}));
+  ASSERT_EQ(both.size(), 29u);
+  EXPECT_EQ(both[5], "shadowee.heading");
+  EXPECT_EQ(both[7], "shadowee.omega");
+  EXPECT_EQ(both[8], "shadower.x");
+}
+
+TEST(TraceRoundTrip, UnicycleColumnsAreBitExact) {
+  const std::vector<TraceRow> holonomic = RunRows(testing::PaperScenario2(), 3.0);
+  for (const std::vector<bool>& which :
+       {std::vector<bool>{true, false}, {false, true}, {true, true}}) {
+    const Scenario s = WithUnicycles(which);
+    ExpectExactRoundTrip(s, WithUnicycleColumns(s, holonomic));
+  }
+}
+
+TEST(TraceCsvWriter, HolonomicTraceIgnoresTheUnicycleFields) {
+  // A holonomic team's file is the same whether or not a producer fills heading, v and ω.
+  const Scenario s = testing::PaperScenario2();
+  const std::vector<TraceRow> rows = RunRows(s, 1.0);
+  std::vector<TraceRow> filled = rows;
+  for (TraceRow& row : filled) {
+    row.heading.assign(2, 1.5);
+    row.forward_speed.assign(2, 2.5);
+    row.turn_rate.assign(2, 3.5);
+  }
+  std::vector<TraceRow> empty = rows;
+  for (TraceRow& row : empty) {
+    row.heading.clear();
+    row.forward_speed.clear();
+    row.turn_rate.clear();
+  }
+  EXPECT_EQ(WriteToString(s, filled), WriteToString(s, empty));
+  EXPECT_EQ(WriteToString(s, empty).find("heading"), std::string::npos);
+}
+
+TEST(TraceCsvWriter, RejectsAUnicycleRowWithoutHeading) {
+  const Scenario s = WithUnicycles({false, true});
+  std::vector<TraceRow> rows =
+      WithUnicycleColumns(s, RunRows(testing::PaperScenario2(), 0.01, 0.01, 0.01));
+  rows.front().turn_rate.clear();
+  std::ostringstream out;
+  TraceCsvWriter writer(out, s);
+  EXPECT_THROW(writer.Append(rows.front()), std::invalid_argument);
 }
 
 TEST(TraceLdot, DifferenceQuotientMatchesLdotOnAFineStepRun) {
