@@ -3,6 +3,7 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "common/core/index.h"
 #include "common/io/io_error.h"
 
 namespace mocam::io {
@@ -14,6 +15,21 @@ nlohmann::ordered_json OrNull(const std::optional<double>& value) {
 
 nlohmann::ordered_json OrNull(const std::optional<std::size_t>& value) {
   return value ? nlohmann::ordered_json(*value) : nlohmann::ordered_json(nullptr);
+}
+
+/// The robot's commanded peaks against its limits (docs/MATH.md E, F); null where the producer
+/// measured none or the robot has no such limit.
+template <typename Robot>
+void AddCommandedPeak(const Robot& robot, const core::CommandedPeak* peak,
+                      nlohmann::ordered_json* entry) {
+  const bool unicycle = robot.kinematics == core::Kinematics::kUnicycle;
+  (*entry)["kinematics"] = unicycle ? "unicycle" : "holonomic";
+  (*entry)["max_commanded_speed"] = peak ? nlohmann::ordered_json(peak->speed) : nullptr;
+  (*entry)["max_speed"] = OrNull(robot.max_speed);
+  (*entry)["max_commanded_turn_rate"] =
+      peak && unicycle ? OrNull(peak->turn_rate) : nlohmann::ordered_json(nullptr);
+  (*entry)["max_turn_rate"] =
+      unicycle ? OrNull(robot.unicycle.max_turn_rate) : nlohmann::ordered_json(nullptr);
 }
 
 }  // namespace
@@ -48,6 +64,15 @@ nlohmann::ordered_json SummaryJson(const core::RunSummary& summary, const core::
     throw std::invalid_argument("SummaryJson: the RunSummary is not one of scenario " +
                                 scenario.name);
   }
+  // Empty: the producer did not measure commanded motion; the peaks are then null.
+  const bool has_peaks = !summary.commanded_peak.empty();
+  if (has_peaks && summary.commanded_peak.size() != core::Idx(scenario.num_robots())) {
+    throw std::invalid_argument("SummaryJson: commanded_peak is not sized for scenario " +
+                                scenario.name);
+  }
+  const auto peak_of = [&](std::size_t robot) {
+    return has_peaks ? &summary.commanded_peak[robot] : nullptr;
+  };
   const core::IntegrationOptions& o = metadata.integration;
   nlohmann::ordered_json j;
   j["format_version"] = kSummaryFormatVersion;
@@ -85,20 +110,25 @@ nlohmann::ordered_json SummaryJson(const core::RunSummary& summary, const core::
   nlohmann::ordered_json robots = nlohmann::ordered_json::array();
   for (std::size_t k = 0; k < scenario.shadowees.size(); ++k) {
     const core::Shadowee& se = scenario.shadowees[k];
-    robots.push_back({{"id", se.id},
-                      {"role", "shadowee"},
-                      {"target_radius", se.target_radius},
-                      {"arrival_time", OrNull(summary.arrival_time[k])}});
+    nlohmann::ordered_json entry = {{"id", se.id},
+                                    {"role", "shadowee"},
+                                    {"target_radius", se.target_radius},
+                                    {"arrival_time", OrNull(summary.arrival_time[k])}};
+    AddCommandedPeak(se, peak_of(k), &entry);
+    robots.push_back(std::move(entry));
   }
   for (std::size_t n = 0; n < scenario.shadowers.size(); ++n) {
     const core::Shadower& sh = scenario.shadowers[n];
     const auto chased = static_cast<std::size_t>(sh.chases);
-    robots.push_back({{"id", sh.id},
-                      {"role", "shadower"},
-                      {"chases", chased < scenario.shadowees.size()
-                                     ? nlohmann::ordered_json(scenario.shadowees[chased].id)
-                                     : nlohmann::ordered_json(nullptr)},
-                      {"capture_time", OrNull(summary.capture_time[n])}});
+    nlohmann::ordered_json entry = {
+        {"id", sh.id},
+        {"role", "shadower"},
+        {"chases", chased < scenario.shadowees.size()
+                       ? nlohmann::ordered_json(scenario.shadowees[chased].id)
+                       : nlohmann::ordered_json(nullptr)},
+        {"capture_time", OrNull(summary.capture_time[n])}};
+    AddCommandedPeak(sh, peak_of(scenario.shadowees.size() + n), &entry);
+    robots.push_back(std::move(entry));
   }
   j["robots"] = std::move(robots);
   return j;

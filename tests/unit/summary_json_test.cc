@@ -148,6 +148,75 @@ TEST(SummaryJson, RejectsASummaryOfAnotherScenario) {
                std::invalid_argument);
 }
 
+/// Paper scenario 1 with a speed limit on the shadowee and the shadower a unicycle with limits.
+Scenario WithLimitsAndAUnicycle() {
+  Scenario s = testing::PaperScenario1();
+  s.shadowees[0].max_speed = 2.0;
+  core::Shadower& h = s.shadowers[0];
+  h.kinematics = core::Kinematics::kUnicycle;
+  h.unicycle.look_ahead = 0.1;
+  h.unicycle.max_turn_rate = 3.0;
+  h.safety_radius = 0.1;
+  h.max_speed = 1.0;
+  core::ValidateScenario(s);
+  return s;
+}
+
+/// An empty summary of `s` (every list sized for its robots) with `peaks` as commanded peaks.
+core::RunSummary SummaryWithPeaks(const Scenario& s, std::vector<core::CommandedPeak> peaks) {
+  const core::LyapunovFunction L(s);
+  core::RunSummary summary = core::RunMonitor(L).summary();
+  summary.commanded_peak = std::move(peaks);
+  return summary;
+}
+
+TEST(SummaryJson, CommandedPeaksAgainstTheirLimits) {
+  const Scenario s = WithLimitsAndAUnicycle();
+  const Json j =
+      SummaryJson(SummaryWithPeaks(s, {{1.75, std::nullopt}, {1.0, 2.5}}), s, RunMetadata{});
+  const Json& prey = j["robots"][0];
+  EXPECT_EQ(prey["kinematics"], "holonomic");
+  EXPECT_EQ(prey["max_commanded_speed"].get<double>(), 1.75);
+  EXPECT_EQ(prey["max_speed"].get<double>(), 2.0);
+  EXPECT_TRUE(prey["max_commanded_turn_rate"].is_null());
+  EXPECT_TRUE(prey["max_turn_rate"].is_null());
+  const Json& hunter = j["robots"][1];
+  EXPECT_EQ(hunter["kinematics"], "unicycle");
+  EXPECT_EQ(hunter["max_commanded_speed"].get<double>(), 1.0);
+  EXPECT_EQ(hunter["max_speed"].get<double>(), 1.0);
+  EXPECT_EQ(hunter["max_commanded_turn_rate"].get<double>(), 2.5);
+  EXPECT_EQ(hunter["max_turn_rate"].get<double>(), 3.0);
+  // The new keys follow the role's own, in this order.
+  std::vector<std::string> keys;
+  for (const auto& item : hunter.items()) keys.push_back(item.key());
+  EXPECT_EQ(keys, (std::vector<std::string>{"id", "role", "chases", "capture_time", "kinematics",
+                                            "max_commanded_speed", "max_speed",
+                                            "max_commanded_turn_rate", "max_turn_rate"}));
+}
+
+TEST(SummaryJson, NoLimitsAndUnmeasuredPeaksAreNull) {
+  const Scenario s = testing::PaperScenario1();
+  const Json measured = SummaryJson(
+      SummaryWithPeaks(s, {{0.5, std::nullopt}, {0.25, std::nullopt}}), s, RunMetadata{});
+  EXPECT_EQ(measured["robots"][1]["max_commanded_speed"].get<double>(), 0.25);
+  EXPECT_TRUE(measured["robots"][1]["max_speed"].is_null());
+  EXPECT_TRUE(measured["robots"][1]["max_commanded_turn_rate"].is_null());
+  // A producer that measured no commanded motion leaves commanded_peak empty.
+  const Json unmeasured = SummaryJson(SummaryWithPeaks(WithLimitsAndAUnicycle(), {}),
+                                      WithLimitsAndAUnicycle(), RunMetadata{});
+  for (const Json& robot : unmeasured["robots"]) {
+    EXPECT_TRUE(robot["max_commanded_speed"].is_null());
+    EXPECT_TRUE(robot["max_commanded_turn_rate"].is_null());
+  }
+  EXPECT_EQ(unmeasured["robots"][1]["max_turn_rate"].get<double>(), 3.0);
+}
+
+TEST(SummaryJson, RejectsCommandedPeaksOfAnotherTeam) {
+  const Scenario s = testing::PaperScenario1();
+  EXPECT_THROW(SummaryJson(SummaryWithPeaks(s, {{1.0, std::nullopt}}), s, RunMetadata{}),
+               std::invalid_argument);
+}
+
 TEST(SummaryJson, WrittenFileParsesBackEqual) {
   const Json j = RunSummaryJson(testing::PaperScenario2());
   const std::string path = (std::filesystem::temp_directory_path() /
