@@ -47,6 +47,9 @@ struct RobotStyle {
   std::size_t col_y = 0;
   const std::vector<double>* x = nullptr;
   const std::vector<double>* y = nullptr;
+  /// Unicycle only (docs/MATH.md F): ψ per row and the look-ahead ℓ, m.
+  const std::vector<double>* heading = nullptr;
+  double look_ahead = 0.0;
 };
 
 std::size_t RequireColumn(const TraceTable& trace, const std::string& name) {
@@ -73,6 +76,13 @@ std::vector<RobotStyle> Styles(const core::Scenario& s, const TraceTable& trace)
     r.col_y = cy + 1;
     r.x = &trace.Column(cx);
     r.y = &trace.Column(cy);
+    const core::Kinematics kinematics =
+        shadower ? s.shadowers[n].kinematics : s.shadowees[n].kinematics;
+    if (kinematics == core::Kinematics::kUnicycle) {
+      r.heading = &trace.Column(RequireColumn(trace, r.id + ".heading"));
+      r.look_ahead =
+          shadower ? s.shadowers[n].unicycle.look_ahead : s.shadowees[n].unicycle.look_ahead;
+    }
     styles.push_back(std::move(r));
   }
   return styles;
@@ -178,6 +188,30 @@ void PathsFigure(const core::Scenario& s, const TraceTable& trace,
       *g += N((*robots[i].x)[row]) + "," + N((*robots[i].y)[row]) + "\n";
     *g += "EOD\n";
   }
+  // A unicycle's body at the snapshots (docs/MATH.md F): a disk on its wheel axle
+  // a = z − ℓ e(ψ), the arm from the axle to the control point z, and a heading arrow from the
+  // axle. A real body (ℓ ~ 0.1 m) vanishes in a workspace of tens of metres, so disk and arrow
+  // are drawn at least kBodyShare and 2 kBodyShare of the span.
+  constexpr double kBodyShare = 0.012;
+  const double body_size = kBodyShare * std::max(box.x1 - box.x0, box.y1 - box.y0);
+  for (std::size_t i = 0; i < robots.size(); ++i) {
+    const RobotStyle& r = robots[i];
+    if (r.heading == nullptr) continue;
+    std::string body = "$body_" + std::to_string(i) + " << EOD\n";
+    std::string arm = "$arm_" + std::to_string(i) + " << EOD\n";
+    std::string arrow = "$heading_" + std::to_string(i) + " << EOD\n";
+    for (std::size_t row : snapshots) {
+      const core::Vec2 z{(*r.x)[row], (*r.y)[row]};
+      const core::Vec2 e = core::UnitVector((*r.heading)[row]);
+      const core::Vec2 a = z - r.look_ahead * e;
+      const double radius = std::max(r.look_ahead, body_size);
+      const core::Vec2 tip = std::max(2.0 * r.look_ahead, 2.0 * body_size) * e;
+      body += N(a.x()) + "," + N(a.y()) + "," + N(radius) + "\n";
+      arm += N(a.x()) + "," + N(a.y()) + "," + N(z.x() - a.x()) + "," + N(z.y() - a.y()) + "\n";
+      arrow += N(a.x()) + "," + N(a.y()) + "," + N(tip.x()) + "," + N(tip.y()) + "\n";
+    }
+    *g += body + "EOD\n" + arm + "EOD\n" + arrow + "EOD\n";
+  }
   // The snapshot times, written next to the shadowees; a label that would sit on top of one
   // already placed is left out (the robots barely move near the end of a run).
   // A label is about 12 % of the span wide and 4 % high (left-aligned, right of its point).
@@ -227,6 +261,20 @@ void PathsFigure(const core::Scenario& s, const TraceTable& trace,
   for (std::size_t i = 0; i < robots.size(); ++i) {
     plots.push_back("$snap_" + std::to_string(i) + " using 1:2 with points pt 7 ps 0.7 lc rgb '" +
                     robots[i].color + "' notitle");
+  }
+  bool first_body = true;
+  for (std::size_t i = 0; i < robots.size(); ++i) {
+    if (robots[i].heading == nullptr) continue;
+    const std::string n = std::to_string(i);
+    plots.push_back("$body_" + n + " using 1:2:3 with circles lc rgb '" + robots[i].color +
+                    "' lw 1.5 fs empty " +
+                    (first_body ? "title 'unicycle body and heading'" : "notitle"));
+    plots.push_back("$arm_" + n + " using 1:2:3:4 with vectors nohead lw 1.5 lc rgb '" +
+                    robots[i].color + "' notitle");
+    plots.push_back("$heading_" + n +
+                    " using 1:2:3:4 with vectors head filled size screen 0.008,20 lw 2 lc rgb '" +
+                    robots[i].color + "' notitle");
+    first_body = false;
   }
   plots.push_back(
       "$time_labels using 1:2:3 with labels left offset 1.2,-1 font ',16' "

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -13,6 +14,7 @@
 #include <string>
 
 #include "common/core/simulator.h"
+#include "common/core/state.h"
 #include "common/io/io_error.h"
 #include "common/io/run_directory.h"
 #include "tests/support/paper_scenarios.h"
@@ -99,6 +101,88 @@ TEST(GnuplotScript, PaperScenario2) {
   EXPECT_EQ(lines, kCclSnapshots);
 }
 
+/// Paper scenario 2 with the shadower a unicycle of look-ahead 0.5 m.
+Scenario UnicycleHunter() {
+  Scenario s = testing::PaperScenario2();
+  s.shadowers[0].kinematics = core::Kinematics::kUnicycle;
+  s.shadowers[0].unicycle.look_ahead = 0.5;
+  s.shadowers[0].safety_radius = 0.5;
+  return s;
+}
+
+/// trace.csv of `unicycle` in `dir` from the holonomic run of paper scenario 2 over `t_max_s`,
+/// the shadower's heading taken as the direction of its velocity (the trace's geometry is all the
+/// figure reads), read back.
+TraceTable WriteUnicycleTrace(const Scenario& unicycle, double t_max_s, const std::string& dir) {
+  Scenario holonomic = testing::PaperScenario2();
+  holonomic.integration.t_max_s = t_max_s;
+  const core::StateLayout layout(unicycle);
+  {
+    TraceCsvWriter writer(RunFile(dir, kTraceFileName), unicycle);
+    for (core::TraceRow row : core::Simulate(holonomic).rows) {
+      const core::Vec2 v = row.velocity[1];
+      row.heading = {0.0, std::atan2(v.y(), v.x())};
+      row.forward_speed = {0.0, v.norm()};
+      row.turn_rate = {0.0, 0.0};
+      row.x.push_back(row.heading[1]);
+      EXPECT_EQ(row.x.size(), layout.size());
+      writer.Append(row);
+    }
+  }
+  return ReadTraceCsv(RunFile(dir, kTraceFileName));
+}
+
+TEST(GnuplotScript, DrawsAUnicyclesBodyAndHeadingAtTheSnapshots) {
+  const TempDir dir("figures-unicycle");
+  const Scenario s = UnicycleHunter();
+  const TraceTable trace = WriteUnicycleTrace(s, 20.0, dir.str());
+  const std::string g = GnuplotScript(s, trace);
+  // Robot 1 (the shadower) has body, arm and heading blocks; the holonomic shadowee has none.
+  EXPECT_FALSE(Contains(g, "$body_0"));
+  const std::size_t at = g.find("$body_1 << EOD\n");
+  ASSERT_NE(at, std::string::npos);
+  EXPECT_TRUE(Contains(g, "$arm_1 << EOD\n"));
+  EXPECT_TRUE(Contains(g, "$heading_1 << EOD\n"));
+  EXPECT_TRUE(Contains(g, "$body_1 using 1:2:3 with circles lc rgb '#8b4513'"));
+  EXPECT_TRUE(Contains(g, "title 'unicycle body and heading'"));
+  EXPECT_TRUE(Contains(g, "$heading_1 using 1:2:3:4 with vectors head"));
+  // One disk per snapshot, on the axle a = z − ℓ e(ψ) of that row.
+  const std::vector<double>& x = trace.Column("shadower.x");
+  const std::vector<double>& y = trace.Column("shadower.y");
+  const std::vector<double>& psi = trace.Column("shadower.heading");
+  std::istringstream block(g.substr(at + 15));
+  std::string line;
+  int lines = 0;
+  while (std::getline(block, line) && line != "EOD") {
+    double ax = 0, ay = 0, radius = 0;
+    char comma = 0;
+    std::istringstream cells(line);
+    cells >> ax >> comma >> ay >> comma >> radius;
+    if (lines == 0) {
+      EXPECT_NEAR(ax, x[0] - 0.5 * std::cos(psi[0]), 1e-12) << line;
+      EXPECT_NEAR(ay, y[0] - 0.5 * std::sin(psi[0]), 1e-12) << line;
+    }
+    EXPECT_GE(radius, 0.5);
+    ++lines;
+  }
+  EXPECT_EQ(lines, kCclSnapshots);
+}
+
+TEST(GnuplotScript, NoBodyForAHolonomicTeam) {
+  const TempDir dir("figures-holonomic");
+  const Scenario s = testing::PaperScenario2();
+  const std::string g = GnuplotScript(s, WriteTrace(s, 5.0, dir.str()));
+  EXPECT_FALSE(Contains(g, "$body_"));
+  EXPECT_FALSE(Contains(g, "$heading_"));
+  EXPECT_FALSE(Contains(g, "unicycle body"));
+}
+
+TEST(GnuplotScript, AUnicycleTraceNeedsItsHeadingColumn) {
+  const TempDir dir("figures-no-heading");
+  const TraceTable holonomic = WriteTrace(testing::PaperScenario2(), 1.0, dir.str());
+  EXPECT_THROW(GnuplotScript(UnicycleHunter(), holonomic), IoError);
+}
+
 TEST(GnuplotScript, RejectsATraceOfAnotherScenario) {
   const TempDir dir("figures-mismatch");
   const TraceTable trace = WriteTrace(testing::PaperScenario1(), 1.0, dir.str());
@@ -118,6 +202,15 @@ TEST(DrawFigures, DrawsBothPngs) {
   EXPECT_TRUE(fs::exists(RunFile(dir.str(), kFiguresScriptName)));
   EXPECT_TRUE(IsPng(RunFile(dir.str(), kPathsFigureName)));
   EXPECT_TRUE(IsPng(RunFile(dir.str(), kLyapunovFigureName)));
+}
+
+TEST(DrawFigures, DrawsAUnicycleTeam) {
+  if (!FindGnuplot()) GTEST_SKIP() << "gnuplot is not installed";
+  const TempDir dir("figures-draw-unicycle");
+  const Scenario s = UnicycleHunter();
+  const FigureResult r = DrawFigures(dir.str(), s, WriteUnicycleTrace(s, 30.0, dir.str()));
+  ASSERT_TRUE(r.drawn) << r.message;
+  EXPECT_TRUE(IsPng(RunFile(dir.str(), kPathsFigureName)));
 }
 
 TEST(DrawFigures, MissingGnuplotIsReported) {
