@@ -1,5 +1,6 @@
 # Tests of `mocam simulate` and `mocam plot` (label `cli`); included by tests/cli/CMakeLists.txt.
-#   cli.simulate.converges.paper-scenario-{1,2}   status 0, all outputs, then `mocam plot`
+#   cli.simulate.converges.<stem>   paper-scenario-{1,2}, paper-scenario-2-unicycle-hunter,
+#                                 mixed-team-speed-limits: status 0, all outputs, then `mocam plot`
 #   cli.simulate.not_converged                    --t-max 1: status 1, converged false
 #   cli.simulate.bad_option.<name>                status 2 and the option named on stderr,
 #                                                 nothing created
@@ -21,7 +22,8 @@ function(mocam_simulate_test name case)
   set_tests_properties(${name} PROPERTIES LABELS cli TIMEOUT 120)
 endfunction()
 
-foreach(stem paper-scenario-1 paper-scenario-2)
+foreach(stem paper-scenario-1 paper-scenario-2 paper-scenario-2-unicycle-hunter
+             mixed-team-speed-limits)
   mocam_simulate_test(cli.simulate.converges.${stem} converges
     FILE ${PROJECT_SOURCE_DIR}/deploy/scenarios/${stem}.yaml)
 endforeach()

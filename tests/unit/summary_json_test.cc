@@ -9,8 +9,10 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <string>
 
+#include "common/core/scenario_loader.h"
 #include "common/core/scenario_validation.h"
 #include "common/io/io_error.h"
 #include "tests/support/paper_scenarios.h"
@@ -215,6 +217,41 @@ TEST(SummaryJson, RejectsCommandedPeaksOfAnotherTeam) {
   const Scenario s = testing::PaperScenario1();
   EXPECT_THROW(SummaryJson(SummaryWithPeaks(s, {{1.0, std::nullopt}}), s, RunMetadata{}),
                std::invalid_argument);
+}
+
+// The deployed scenarios with unicycles and speed limits converge with every limit binding at
+// some instant: the commanded peak equals the limit to rounding (8 ulp: the scales are computed
+// in closed form, docs/MATH.md E) and never exceeds it by more.
+TEST(SummaryJson, DeployedUnicycleScenariosConvergeWithTheirLimitsBinding) {
+  for (const char* name : {"paper-scenario-2-unicycle-hunter", "mixed-team-speed-limits"}) {
+    SCOPED_TRACE(name);
+    const Scenario s = core::LoadScenarioFile(std::string(MOCAM_SOURCE_DIR) + "/deploy/scenarios/" +
+                                              name + ".yaml");
+    const Json j = RunSummaryJson(s);
+    EXPECT_EQ(j["converged"], true);
+    EXPECT_EQ(j["L_monotone"], true);
+    EXPECT_LT(j["max_ccl_deviation"].get<double>(), 1e-9);
+    int speed_limits = 0;
+    int turn_limits = 0;
+    for (const Json& robot : j["robots"]) {
+      SCOPED_TRACE(robot["id"].get<std::string>());
+      const double tolerance = 8 * std::numeric_limits<double>::epsilon();
+      if (robot["max_speed"].is_number()) {
+        ++speed_limits;
+        EXPECT_NEAR(robot["max_commanded_speed"].get<double>() / robot["max_speed"].get<double>(),
+                    1.0, tolerance);
+      }
+      if (robot["kinematics"] == "unicycle") {
+        ASSERT_TRUE(robot["max_commanded_turn_rate"].is_number());
+        EXPECT_LE(robot["max_commanded_turn_rate"].get<double>(),
+                  robot["max_turn_rate"].get<double>() * (1 + tolerance));
+        turn_limits += robot["max_commanded_turn_rate"].get<double>() >=
+                       robot["max_turn_rate"].get<double>() * (1 - tolerance);
+      }
+    }
+    EXPECT_GE(speed_limits, 1);
+    EXPECT_GE(turn_limits, 1);  // at least one turn-rate limit binds too
+  }
 }
 
 TEST(SummaryJson, WrittenFileParsesBackEqual) {
