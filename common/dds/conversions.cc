@@ -54,6 +54,42 @@ msg::RobotGains ToGains(const core::Gains& g) {
   return m;
 }
 
+/// Writes a robot's kinematics and (for a unicycle) its body into the message robot `m`.
+template <typename WireRobot, typename Robot>
+void ToBody(const Robot& r, WireRobot* m) {
+  m->kinematics(r.kinematics == core::Kinematics::kUnicycle ? msg::KINEMATICS_UNICYCLE
+                                                            : msg::KINEMATICS_HOLONOMIC);
+  msg::UnicycleBody b;
+  b.look_ahead(r.unicycle.look_ahead);
+  b.has_max_turn_rate(r.unicycle.max_turn_rate.has_value());
+  b.max_turn_rate(r.unicycle.max_turn_rate.value_or(0.0));
+  b.has_heading(r.unicycle.heading.has_value());
+  b.heading(r.unicycle.heading.value_or(0.0));
+  m->unicycle(b);
+}
+
+/// Inverse of ToBody. Throws ConversionError naming `field` for an unknown kinematics value.
+template <typename WireRobot, typename Robot>
+void FromBody(const WireRobot& m, const std::string& field, Robot* r) {
+  switch (m.kinematics()) {
+    case msg::KINEMATICS_HOLONOMIC:
+      r->kinematics = core::Kinematics::kHolonomic;
+      break;
+    case msg::KINEMATICS_UNICYCLE:
+      r->kinematics = core::Kinematics::kUnicycle;
+      break;
+    default:
+      throw ConversionError(field + "kinematics = " + std::to_string(m.kinematics()) +
+                            ": expected KINEMATICS_HOLONOMIC (0) or KINEMATICS_UNICYCLE (1)");
+  }
+  const msg::UnicycleBody& b = m.unicycle();
+  r->unicycle.look_ahead = b.look_ahead();
+  r->unicycle.max_turn_rate.reset();
+  if (b.has_max_turn_rate()) r->unicycle.max_turn_rate = b.max_turn_rate();
+  r->unicycle.heading.reset();
+  if (b.has_heading()) r->unicycle.heading = b.heading();
+}
+
 core::Gains FromGains(const msg::RobotGains& m) {
   core::Gains g;
   g.alpha = m.alpha();
@@ -96,6 +132,7 @@ msg::Scenario ToMessage(const core::Scenario& scenario, const RunSettings& run) 
     e.safety_radius(s.safety_radius);
     e.has_max_speed(s.max_speed.has_value());
     e.max_speed(s.max_speed.value_or(0.0));
+    ToBody(s, &e);
     m.shadowees().push_back(std::move(e));
   }
   for (std::size_t j = 0; j < scenario.shadowers.size(); ++j) {
@@ -117,6 +154,7 @@ msg::Scenario ToMessage(const core::Scenario& scenario, const RunSettings& run) 
     e.safety_radius(s.safety_radius);
     e.has_max_speed(s.max_speed.has_value());
     e.max_speed(s.max_speed.value_or(0.0));
+    ToBody(s, &e);
     m.shadowers().push_back(std::move(e));
   }
   for (std::size_t l = 0; l < scenario.obstacles.size(); ++l) {
@@ -177,7 +215,8 @@ ScenarioAndRun FromMessage(const msg::Scenario& m) {
   s.description = m.description();
   s.source = m.source();
   std::map<std::string, int> shadowee_index;
-  for (const msg::Shadowee& e : m.shadowees()) {
+  for (std::size_t i = 0; i < m.shadowees().size(); ++i) {
+    const msg::Shadowee& e = m.shadowees()[i];
     core::Shadowee k;
     k.id = Unbounded(e.id());
     k.initial_position = FromVec(e.initial_position());
@@ -186,6 +225,7 @@ ScenarioAndRun FromMessage(const msg::Scenario& m) {
     k.gains = FromGains(e.gains());
     k.safety_radius = e.safety_radius();
     if (e.has_max_speed()) k.max_speed = e.max_speed();
+    FromBody(e, "shadowees[" + std::to_string(i) + "].", &k);
     shadowee_index.emplace(k.id, static_cast<int>(s.shadowees.size()));
     s.shadowees.push_back(std::move(k));
   }
@@ -206,6 +246,7 @@ ScenarioAndRun FromMessage(const msg::Scenario& m) {
     q.gains = FromGains(e.gains());
     q.safety_radius = e.safety_radius();
     if (e.has_max_speed()) q.max_speed = e.max_speed();
+    FromBody(e, "shadowers[" + std::to_string(j) + "].", &q);
     s.shadowers.push_back(std::move(q));
   }
   for (const msg::Obstacle& e : m.obstacles()) {
@@ -258,6 +299,7 @@ msg::RobotState ToMessage(const RobotStateSample& s) {
   m.uy(s.control.y());
   m.r(s.r);
   m.theta(s.theta);
+  m.heading(s.heading);
   m.stamp_unix_ns(s.stamp_unix_ns);
   m.health(static_cast<std::uint8_t>(s.health));
   m.reason(Bounded<128>(s.reason, "reason"));
@@ -279,6 +321,7 @@ RobotStateSample FromMessage(const msg::RobotState& m) {
   s.control = {m.ux(), m.uy()};
   s.r = m.r();
   s.theta = m.theta();
+  s.heading = m.heading();
   s.stamp_unix_ns = m.stamp_unix_ns();
   s.health = static_cast<Health>(m.health());
   s.reason = Unbounded(m.reason());
@@ -302,6 +345,7 @@ msg::RobotState ToMessage(const core::Scenario& scenario, const runtime::RobotSa
   m.uy(sample.input.y());
   m.r(sample.r);
   m.theta(sample.theta);
+  m.heading(sample.heading);
   return m;
 }
 
@@ -316,6 +360,7 @@ runtime::RobotSample ToRobotSample(const msg::RobotState& m, int robot) {
   s.input = {m.ux(), m.uy()};
   s.r = m.r();
   s.theta = m.theta();
+  s.heading = m.heading();
   return s;
 }
 

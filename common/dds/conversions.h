@@ -45,11 +45,11 @@ msg::RobotState ToMessage(const RobotStateSample& sample);
 /// Copies every field; an out-of-range role or health value is kept (the filter rejects it).
 RobotStateSample FromMessage(const msg::RobotState& message);
 
-/// The state fields of `sample` (robot id, role, step, stage, t, position, velocity, input, r, θ)
-/// as a message of robot `sample.robot` of `scenario`; the header fields (run, incarnation,
-/// sequence, stamp, health, reason) are left zero for the writer to fill. Lock-step stages map
-/// to wire stages 0..3 (stage 0 is the committed x_n); a real-time sample is kStageCommitted.
-/// `sample.robot` must be a robot of `scenario`.
+/// The state fields of `sample` (robot id, role, step, stage, t, position, velocity, input, r, θ,
+/// heading ψ) as a message of robot `sample.robot` of `scenario`; the header fields (run,
+/// incarnation, sequence, stamp, health, reason) are left zero for the writer to fill. Lock-step
+/// stages map to wire stages 0..3 (stage 0 is the committed x_n); a real-time sample is
+/// kStageCommitted. `sample.robot` must be a robot of `scenario`.
 msg::RobotState ToMessage(const core::Scenario& scenario, const runtime::RobotSample& sample,
                           bool lockstep);
 /// The runtime form of an admitted message of robot `robot` (kStageCommitted → stage 0).

@@ -42,6 +42,7 @@ struct RobotStateSample {
   core::Vec2 control{0.0, 0.0};          ///< u of (6) after the speed limit, m/s, world
   double r = 0.0;                        ///< shadower r_j, m (shadowee: 0)
   double theta = 0.0;                    ///< shadower θ_j, rad (shadowee: 0)
+  double heading = 0.0;                  ///< unicycle ψ, rad (holonomic: 0)
   std::int64_t stamp_unix_ns = 0;        ///< wall clock at publication, ns since the epoch
   Health health = Health::kOk;
   std::string reason;  ///< ≤ 128 characters; why health is not kOk
@@ -50,7 +51,7 @@ struct RobotStateSample {
     return robot_id == o.robot_id && role == o.role && run_id == o.run_id &&
            incarnation == o.incarnation && sequence_number == o.sequence_number && step == o.step &&
            stage == o.stage && t == o.t && position == o.position && velocity == o.velocity &&
-           control == o.control && r == o.r && theta == o.theta &&
+           control == o.control && r == o.r && theta == o.theta && heading == o.heading &&
            stamp_unix_ns == o.stamp_unix_ns && health == o.health && reason == o.reason;
   }
 };

@@ -20,7 +20,8 @@ bool AllFinite(const RobotStateSample& s) {
                            s.control.x(),
                            s.control.y(),
                            s.r,
-                           s.theta};
+                           s.theta,
+                           s.heading};
   for (double v : values) {
     if (!std::isfinite(v)) return false;
   }

@@ -41,6 +41,14 @@ void ExpectSameMaxSpeed(const std::optional<double>& a, const std::optional<doub
   }
 }
 
+template <typename Robot>
+void ExpectSameBody(const Robot& a, const Robot& b) {
+  EXPECT_EQ(a.kinematics, b.kinematics);
+  EXPECT_SAME(a.unicycle.look_ahead, b.unicycle.look_ahead);
+  ExpectSameMaxSpeed(a.unicycle.max_turn_rate, b.unicycle.max_turn_rate);
+  ExpectSameMaxSpeed(a.unicycle.heading, b.unicycle.heading);
+}
+
 void ExpectSameScenario(const core::Scenario& a, const core::Scenario& b) {
   EXPECT_EQ(a.version, b.version);
   EXPECT_EQ(a.name, b.name);
@@ -58,6 +66,7 @@ void ExpectSameScenario(const core::Scenario& a, const core::Scenario& b) {
     ExpectSameGains(x.gains, y.gains);
     EXPECT_SAME(x.safety_radius, y.safety_radius);
     ExpectSameMaxSpeed(x.max_speed, y.max_speed);
+    ExpectSameBody(x, y);
   }
   ASSERT_EQ(a.shadowers.size(), b.shadowers.size());
   for (std::size_t j = 0; j < a.shadowers.size(); ++j) {
@@ -72,6 +81,7 @@ void ExpectSameScenario(const core::Scenario& a, const core::Scenario& b) {
     ExpectSameGains(x.gains, y.gains);
     EXPECT_SAME(x.safety_radius, y.safety_radius);
     ExpectSameMaxSpeed(x.max_speed, y.max_speed);
+    ExpectSameBody(x, y);
   }
   ASSERT_EQ(a.obstacles.size(), b.obstacles.size());
   for (std::size_t l = 0; l < a.obstacles.size(); ++l) {
@@ -130,6 +140,25 @@ TEST(ScenarioConversion, RoundTripThroughCdrIsExact) {
   EXPECT_EQ(back.run, run);
 }
 
+// The rich scenario's differential drives: every key, absent optional keys stay absent.
+TEST(ScenarioConversion, UnicycleBodiesTravel) {
+  const core::Scenario s = test::RichScenario();
+  ASSERT_EQ(s.shadowees[2].kinematics, core::Kinematics::kUnicycle);
+  ASSERT_EQ(s.shadowers[1].kinematics, core::Kinematics::kUnicycle);
+  const msg::Scenario m = ThroughCdr(ToMessage(s, RunSettings{}));
+  EXPECT_EQ(m.shadowees()[0].kinematics(), msg::KINEMATICS_HOLONOMIC);
+  EXPECT_EQ(m.shadowees()[2].kinematics(), msg::KINEMATICS_UNICYCLE);
+  EXPECT_TRUE(m.shadowees()[2].unicycle().has_max_turn_rate());
+  EXPECT_TRUE(m.shadowees()[2].unicycle().has_heading());
+  EXPECT_FALSE(m.shadowers()[1].unicycle().has_max_turn_rate());
+  EXPECT_FALSE(m.shadowers()[1].unicycle().has_heading());
+  const core::Scenario back = FromMessage(m).scenario;
+  EXPECT_SAME(*back.shadowees[2].unicycle.heading, -0.0);
+  EXPECT_FALSE(back.shadowers[1].unicycle.max_turn_rate.has_value());
+  EXPECT_FALSE(back.shadowers[1].unicycle.heading.has_value());
+  EXPECT_SAME(*back.shadowers[3].unicycle.heading, std::nextafter(M_PI, 0.0));
+}
+
 TEST(ScenarioConversion, PaperScenariosRoundTrip) {
   for (const core::Scenario& s : {testing::PaperScenario1(), testing::PaperScenario2()}) {
     SCOPED_TRACE(s.name);
@@ -180,6 +209,18 @@ TEST(ScenarioConversion, RefusesMessagesThatDescribeNoModel) {
   bad = m;
   bad.integration().method(9);
   EXPECT_THROW(FromMessage(bad), ConversionError);
+  bad = m;
+  bad.shadowers()[0].kinematics(2);
+  try {
+    FromMessage(bad);
+    FAIL() << "expected ConversionError";
+  } catch (const ConversionError& e) {
+    EXPECT_NE(std::string(e.what()).find("shadowers[0].kinematics = 2"), std::string::npos)
+        << e.what();
+  }
+  bad = m;
+  bad.shadowees()[0].kinematics(255);
+  EXPECT_THROW(FromMessage(bad), ConversionError);
 }
 
 RobotStateSample SomeState() {
@@ -197,6 +238,7 @@ RobotStateSample SomeState() {
   s.control = {1e300, -1e-300};
   s.r = 9.875;
   s.theta = -M_PI;
+  s.heading = std::nextafter(M_PI, 4.0);
   s.stamp_unix_ns = -5;
   s.health = Health::kHoldingStale;
   s.reason = "peer prey_1 stale (612 ms)";
@@ -214,9 +256,11 @@ TEST(RobotStateConversion, NonFiniteValuesSurviveTheWireForTheFilterToReject) {
   RobotStateSample s = SomeState();
   s.t = std::numeric_limits<double>::quiet_NaN();
   s.r = std::numeric_limits<double>::infinity();
+  s.heading = -std::numeric_limits<double>::infinity();
   const RobotStateSample back = FromMessage(ThroughCdr(ToMessage(s)));
   EXPECT_TRUE(std::isnan(back.t));
   EXPECT_TRUE(std::isinf(back.r));
+  EXPECT_TRUE(std::isinf(back.heading));
 }
 
 TEST(RobotStateConversion, OutOfRangeEnumsAreKept) {
@@ -251,6 +295,7 @@ runtime::RobotSample SomeRuntimeSample(int robot, int stage) {
   s.input = {-1e300, 1e-300};
   s.r = 3.25;
   s.theta = 0.5;
+  s.heading = -2.0 / 3.0;
   return s;
 }
 
@@ -264,6 +309,7 @@ void ExpectSameSample(const runtime::RobotSample& a, const runtime::RobotSample&
   ExpectSameVec(a.input, b.input);
   EXPECT_SAME(a.r, b.r);
   EXPECT_SAME(a.theta, b.theta);
+  EXPECT_SAME(a.heading, b.heading);
 }
 
 TEST(RobotSampleConversion, NamesTheRobotAndItsRoleFromTheScenario) {
@@ -292,6 +338,7 @@ TEST(RobotSampleConversion, RoundTripIsExactInBothModes) {
     const RobotStateSample wire = FromMessage(m);
     EXPECT_SAME(wire.t, s.t_s);
     ExpectSameVec(wire.control, s.input);
+    EXPECT_SAME(wire.heading, s.heading);
   }
   // Real time: every sample is a committed state on the wire, stage 0 in the runtime.
   const runtime::RobotSample s = SomeRuntimeSample(0, 0);

@@ -48,6 +48,12 @@ core::Scenario RichScenario() {
     e.gains = {1.0 + k, 0.75, 0.1 * (k + 1), {10.0, 9.5 - k}};
     e.safety_radius = 0.2 * k;
     if (k == 1) e.max_speed = 1.7;
+    if (k == 2) {  // a differential drive with every optional key set
+      e.kinematics = core::Kinematics::kUnicycle;
+      e.unicycle.look_ahead = 0.125;
+      e.unicycle.max_turn_rate = 2.5;
+      e.unicycle.heading = -0.0;
+    }
     s.shadowees.push_back(e);
   }
   for (int j = 0; j < 4; ++j) {
@@ -60,6 +66,15 @@ core::Scenario RichScenario() {
     q.gains = {0.5, 2.0, 0.1 + 0.01 * j, {10.0 + j, 10.0}};
     q.safety_radius = 0.3;
     if (j % 2 == 0) q.max_speed = 2.0 + j;
+    if (j == 1) {  // a differential drive with no turn-rate limit and a heading from its input
+      q.kinematics = core::Kinematics::kUnicycle;
+      q.unicycle.look_ahead = 0.3 / 3.0;
+    }
+    if (j == 3) {
+      q.kinematics = core::Kinematics::kUnicycle;
+      q.unicycle.look_ahead = 0.25;
+      q.unicycle.heading = std::nextafter(M_PI, 0.0);
+    }
     s.shadowers.push_back(q);
   }
   s.obstacles.push_back({"rock", {10.0, 17.0}, 2.0});

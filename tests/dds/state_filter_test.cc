@@ -78,12 +78,12 @@ TEST_F(StateFilterTest, AdmitsAValidSampleAndBindsItsSource) {
 }
 
 TEST_F(StateFilterTest, RejectsEveryNonFiniteNumber) {
-  // Exhaustive: each of the 9 numeric fields, each non-finite value.
+  // Exhaustive: each of the 10 numeric fields, each non-finite value.
   const double bad[] = {std::numeric_limits<double>::quiet_NaN(),
                         std::numeric_limits<double>::infinity(),
                         -std::numeric_limits<double>::infinity()};
   int n = 0;
-  for (int field = 0; field < 9; ++field) {
+  for (int field = 0; field < 10; ++field) {
     for (double v : bad) {
       RobotStateSample s = State("q1", static_cast<std::uint64_t>(100 + n));
       double* targets[] = {&s.t,
@@ -94,14 +94,15 @@ TEST_F(StateFilterTest, RejectsEveryNonFiniteNumber) {
                            &s.control.x(),
                            &s.control.y(),
                            &s.r,
-                           &s.theta};
+                           &s.theta,
+                           &s.heading};
       *targets[field] = v;
       const Admission a = RunAdmit(s, milliseconds(n));
       EXPECT_EQ(a.rejected, RejectCause::kNonFinite) << "field " << field << " value " << v;
       ++n;
     }
   }
-  EXPECT_EQ(filter_.rejected(RejectCause::kNonFinite), 27u);
+  EXPECT_EQ(filter_.rejected(RejectCause::kNonFinite), 30u);
   EXPECT_EQ(filter_.accepted(), 0u);
   // A rejected sample is absent input: the robot is still stale.
   EXPECT_TRUE(filter_.IsStale("q1", t0_));
