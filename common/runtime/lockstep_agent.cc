@@ -35,7 +35,9 @@ LockstepAgent::LockstepAgent(const core::LyapunovFunction& L, int robot)
       shadower_index_(is_shadower_ ? robot - layout_.num_shadowees() : -1),
       chased_robot_(is_shadower_ ? L.scenario().shadowers[core::Idx(shadower_index_)].chases : -1),
       ws_(L.num_robots()),
-      x_(layout_.size(), 0.0) {
+      x_(layout_.size(), 0.0),
+      is_unicycle_(layout_.is_unicycle(robot)) {
+  if (is_unicycle_) look_ahead_ = core::BodyOf(L.scenario(), robot).unicycle->look_ahead;
   peers_ = LockstepPeers(L, robot);
   num_steps_ = core::FixedStepCount(L.scenario().integration);
 }
@@ -54,6 +56,7 @@ RobotSample LockstepAgent::Start() {
   } else {
     committed.position = Vec2(x0[layout_.p(robot_)], x0[layout_.p(robot_) + 1]);
   }
+  if (is_unicycle_) committed.heading = x0[layout_.heading(robot_)];
   return Resume(committed);
 }
 
@@ -62,6 +65,8 @@ RobotSample LockstepAgent::Resume(const RobotSample& committed) {
   stage_ = 0;
   x_n_ = is_shadower_ ? Vec2(committed.r, committed.theta) : committed.position;
   stage_point_ = x_n_;
+  psi_n_ = is_unicycle_ ? committed.heading : 0.0;
+  psi_stage_ = psi_n_;
   finished_ = step_ >= num_steps_;
   const std::uint64_t key = 4 * step_;
   for (auto& [robot, samples] : inbox_) samples.erase(samples.begin(), samples.lower_bound(key));
@@ -112,6 +117,7 @@ RobotSample LockstepAgent::MakeSample(const Vec2& own_input) const {
   } else {
     s.position = stage_point_;
   }
+  s.heading = psi_stage_;
   s.input = own_input;
   return s;
 }
@@ -135,6 +141,8 @@ std::optional<RobotSample> LockstepAgent::TryAdvance() {
       x_[layout_.p(peer)] = s->position.x();
       x_[layout_.p(peer) + 1] = s->position.y();
     }
+    // A shadowee's scale reads its unicycle chasers' headings (their limits turn with them).
+    if (layout_.is_unicycle(peer)) x_[layout_.heading(peer)] = s->heading;
   }
   if (is_shadower_) {
     x_[layout_.r(shadower_index_)] = stage_point_.x();
@@ -143,23 +151,22 @@ std::optional<RobotSample> LockstepAgent::TryAdvance() {
     x_[layout_.p(robot_)] = stage_point_.x();
     x_[layout_.p(robot_) + 1] = stage_point_.y();
   }
+  if (is_unicycle_) x_[layout_.heading(robot_)] = psi_stage_;
 
   // 2. The own input u^{n,s} of (6) and the own rate k_s of (1).
   core::ControlInput input;
-  if (!core::ShareInput(L_, robot_, x_, &ws_, &input)) {
-    outside_domain_ = true;
-    return std::nullopt;
-  }
   Vec2 rate;
   Vec2 velocity;
   if (is_shadower_) {
-    // θ̇_j of (1) needs u_σ(j) at this stage point. The shadower evaluates it itself, with
-    // ShareInput for σ(j) on the stage points of the robots σ(j)'s share reads (its peers hold
-    // them: LockstepPeers): the same function of the same numbers as in σ(j)'s own agent, so
-    // the same value, and a stage needs one message from each robot instead of waiting for the
-    // shadowee's next sample, which carries u_σ(j) (docs/PERFORMANCE.md).
+    // θ̇_j of (1), and the shadower's own speed-limit scale (docs/MATH.md E), need the scaled
+    // u_σ(j) at this stage point. The shadower evaluates it itself, with ShareInput for σ(j) on
+    // the stage points of the robots σ(j)'s share reads (its peers hold them: LockstepPeers):
+    // the same function of the same numbers as in σ(j)'s own agent, so the same value, and a
+    // stage needs one message from each robot instead of waiting for the shadowee's next
+    // sample, which carries u_σ(j) (docs/PERFORMANCE.md).
     core::ControlInput chased;
-    if (!core::ShareInput(L_, chased_robot_, x_, &ws_, &chased)) {
+    if (!core::ShareInput(L_, chased_robot_, x_, &ws_, &chased) ||
+        !core::ShareInput(L_, robot_, x_, &ws_, &input, chased.u)) {
       outside_domain_ = true;
       return std::nullopt;
     }
@@ -170,21 +177,33 @@ std::optional<RobotSample> LockstepAgent::TryAdvance() {
     velocity = rate.x() * core::UnitVector(stage_point_.y()) +
                stage_point_.x() * rate.y() * core::UnitNormal(stage_point_.y());
   } else {
+    if (!core::ShareInput(L_, robot_, x_, &ws_, &input)) {
+      outside_domain_ = true;
+      return std::nullopt;
+    }
     rate = input.u;  // (1): ṗ = u
     velocity = rate;
   }
   waiting_for_ = -1;
   k_[stage_] = rate;
+  // F: the control point moves at ż = velocity; its heading turns at ψ̇ = ż · e⊥(ψ) / ℓ.
+  if (is_unicycle_) k_psi_[stage_] = core::HeadingRate(velocity, psi_stage_, look_ahead_);
 
   // 3. The next stage point, or x_{n+1} (Boost.Odeint's runge_kutta4 arithmetic).
   const double h = StepTime(step_ + 1) - StepTime(step_);
   if (stage_ < 3) {
     stage_point_ = x_n_ + (kStageC[stage_ + 1] * h) * k_[stage_];
+    if (is_unicycle_) psi_stage_ = psi_n_ + (kStageC[stage_ + 1] * h) * k_psi_[stage_];
     ++stage_;
   } else {
     x_n_ = x_n_ + (kWeightB[0] * h) * k_[0] + (kWeightB[1] * h) * k_[1] +
            (kWeightB[2] * h) * k_[2] + (kWeightB[3] * h) * k_[3];
     stage_point_ = x_n_;
+    if (is_unicycle_) {
+      psi_n_ = psi_n_ + (kWeightB[0] * h) * k_psi_[0] + (kWeightB[1] * h) * k_psi_[1] +
+               (kWeightB[2] * h) * k_psi_[2] + (kWeightB[3] * h) * k_psi_[3];
+      psi_stage_ = psi_n_;
+    }
     ++step_;
     stage_ = 0;
     finished_ = step_ >= num_steps_;

@@ -11,8 +11,10 @@
 ///  1. every robot publishes its stage point X^{n,s} (with its input at the previous stage point);
 ///  2. with X^{n,s} of every robot it needs (LockstepPeers), a robot computes its input u^{n,s}
 ///     (ShareInput) and its rate: a shadowee's is k^s = u^{n,s}; a shadower's (ṙ, θ̇) of (1)
-///     also needs its shadowee's u^{n,s}, which the shadower evaluates itself (ShareInput for
-///     its shadowee, on the stage points of the robots that share reads);
+///     also needs its shadowee's scaled u^{n,s}, which the shadower evaluates itself (ShareInput
+///     for its shadowee, on the stage points of the robots that share reads) and which also sets
+///     its own speed-limit scale (docs/MATH.md E); a unicycle's heading rate is
+///     ψ̇ = ż · e⊥(ψ) / ℓ from its own control-point velocity ż at the stage point (MATH.md F);
 ///  3. it forms its next stage point (or x_{n+1}) and publishes it, with u^{n,s} attached.
 /// Every sample depends only on samples of the previous stage, so the exchange cannot deadlock,
 /// and all robots compute a stage at the same time: a stage costs one message from each robot
@@ -98,6 +100,12 @@ class LockstepAgent {
   Vec2 x_n_{0, 0};  ///< own committed state: p (shadowee) or (r, θ) (shadower)
   Vec2 stage_point_{0, 0};
   Vec2 k_[4];  ///< own stage rates
+  /// Unicycle: own heading ψ, its committed value, stage point and stage rates (docs/MATH.md F).
+  const bool is_unicycle_;
+  double look_ahead_ = 0.0;  ///< ℓ, m (unicycle)
+  double psi_n_ = 0.0;
+  double psi_stage_ = 0.0;
+  double k_psi_[4] = {0.0, 0.0, 0.0, 0.0};
   RobotSample last_;
   std::deque<RobotSample> recent_;
   bool finished_ = false;

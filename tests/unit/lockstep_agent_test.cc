@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "common/core/simulator.h"
+#include "common/core/speed_limits.h"
 #include "common/runtime/step_assembler.h"
 #include "tests/support/paper_scenarios.h"
 
@@ -73,6 +74,8 @@ double MaxDeviation(const Scenario& scenario_in, double t_max) {
         worst = std::max(worst, std::abs(s.position.x() - x[layout.p(i)]));
         worst = std::max(worst, std::abs(s.position.y() - x[layout.p(i) + 1]));
       }
+      if (layout.is_unicycle(i))
+        worst = std::max(worst, std::abs(s.heading - x[layout.heading(i)]));
     }
   }
   return worst;
@@ -179,6 +182,136 @@ TEST(LockstepAgentTest, EveryRobotAdvancesOnThePeersSamplesOfTheSameStage) {
   EXPECT_EQ(prey1->stage, 1);
   EXPECT_FALSE(hunter.TryAdvance().has_value());  // stage 1 needs the prey's stage-1 sample
   EXPECT_EQ(hunter.waiting_for(), 0);
+}
+
+// Differential drives and speed limits (docs/MATH.md E, F): paper scenario 2 with both robots
+// unicycles whose forward-speed and turn-rate limits bind, the shadowee's scale held down by its
+// shadower's limits. Lock-step must still equal the central run to the bit, headings included.
+Scenario UnicyclePaperScenario2() {
+  Scenario s = testing::PaperScenario2();
+  for (auto* body : {&s.shadowees[0].unicycle, &s.shadowers[0].unicycle}) {
+    body->look_ahead = 0.2;
+    body->max_turn_rate = 1.5;
+  }
+  s.shadowees[0].kinematics = core::Kinematics::kUnicycle;
+  s.shadowees[0].safety_radius = 0.2;
+  s.shadowees[0].max_speed = 0.6;
+  s.shadowers[0].kinematics = core::Kinematics::kUnicycle;
+  s.shadowers[0].safety_radius = 0.2;
+  s.shadowers[0].max_speed = 0.5;
+  return s;
+}
+
+/// A team of three shadowers on two shadowees: unicycles and holonomic robots mixed, some with
+/// limits, one unicycle with a given heading and none without.
+Scenario MixedTeam() {
+  Scenario s = testing::PaperScenario2();
+  s.shadowees[0].kinematics = core::Kinematics::kUnicycle;
+  s.shadowees[0].unicycle.look_ahead = 0.15;
+  s.shadowees[0].safety_radius = 0.2;
+  s.shadowees[0].max_speed = 0.8;
+  core::Shadowee second = testing::PaperScenario2().shadowees[0];
+  second.id = "second";
+  second.initial_position = {-20.0, 10.0};
+  second.target = {-5.0, 30.0};
+  second.max_speed = 0.7;
+  s.shadowees.push_back(second);
+  s.shadowers[0].max_speed = 0.9;  // holonomic: its true speed, tangential part included
+  core::Shadower other = s.shadowers[0];
+  other.id = "other";
+  other.focal_point = {5.0, 40.0};
+  other.chases = 0;
+  other.initial_r = 5.0;
+  other.initial_theta = std::atan2(25.0 - 40.0, 0.0 - 5.0);
+  other.kinematics = core::Kinematics::kUnicycle;
+  other.unicycle.look_ahead = 0.1;
+  other.unicycle.max_turn_rate = 2.0;
+  other.unicycle.heading = 1.0;
+  other.safety_radius = 0.1;
+  other.max_speed = 0.6;
+  s.shadowers.push_back(other);
+  core::Shadower third = testing::PaperScenario2().shadowers[0];
+  third.id = "third";
+  third.focal_point = {-30.0, 0.0};
+  third.chases = 1;
+  third.initial_r = 4.0;
+  third.initial_theta = std::atan2(10.0, 10.0);
+  third.kinematics = core::Kinematics::kUnicycle;
+  third.unicycle.look_ahead = 0.2;
+  third.safety_radius = 0.2;
+  s.shadowers.push_back(third);
+  s.eta = 1.0;
+  return s;
+}
+
+/// Per robot, the largest gauge g(ż) of its true velocity over the simulator's rows (≤ 1: within
+/// its limits; 1: a limit binds). Rows every step.
+std::vector<double> LargestGauges(const Scenario& scenario_in, double t_max) {
+  Scenario scenario = scenario_in;
+  scenario.integration.t_max_s = t_max;
+  scenario.integration.stop_when_converged = false;
+  scenario.integration.record_interval_s = scenario.integration.step_s;
+  const core::SimulationResult reference = core::Simulate(scenario);
+  const core::StateLayout layout(scenario);
+  std::vector<double> largest(static_cast<std::size_t>(layout.num_robots()), 0.0);
+  for (const core::TraceRow& row : reference.rows) {
+    for (int i = 0; i < layout.num_robots(); ++i) {
+      const double psi = layout.is_unicycle(i) ? row.x[layout.heading(i)] : 0.0;
+      const double g = core::LimitsOf(scenario, i, psi).Gauge(row.velocity[core::Idx(i)]);
+      largest[core::Idx(i)] = std::max(largest[core::Idx(i)], g);
+    }
+  }
+  return largest;
+}
+
+TEST(LockstepAgentTest, UnicyclesWithBindingLimitsEqualCentralRk4ToTheBit) {
+  const Scenario s = UnicyclePaperScenario2();
+  const std::vector<double> gauges = LargestGauges(s, 20.0);
+  for (std::size_t i = 0; i < gauges.size(); ++i) {
+    std::printf("robot %zu: largest gauge %.17g\n", i, gauges[i]);
+    EXPECT_LE(gauges[i], 1.0 + 1e-12) << "robot " << i << " exceeds its limits";
+  }
+  // Both robots reach a limit: the scales are at work.
+  EXPECT_GE(gauges[0], 1.0 - 1e-9);
+  EXPECT_GE(gauges[1], 1.0 - 1e-9);
+  EXPECT_EQ(MaxDeviation(s, 20.0), 0.0);
+}
+
+TEST(LockstepAgentTest, MixedTeamWithLimitsEqualsCentralRk4ToTheBit) {
+  const Scenario s = MixedTeam();
+  const std::vector<double> gauges = LargestGauges(s, 10.0);
+  int binding = 0;
+  for (std::size_t i = 0; i < gauges.size(); ++i) {
+    std::printf("robot %zu: largest gauge %.17g\n", i, gauges[i]);
+    EXPECT_LE(gauges[i], 1.0 + 1e-12) << "robot " << i << " exceeds its limits";
+    binding += gauges[i] >= 1.0 - 1e-9 ? 1 : 0;
+  }
+  EXPECT_GE(binding, 2);
+  EXPECT_EQ(MaxDeviation(s, 10.0), 0.0);
+}
+
+TEST(LockstepAgentTest, UnicycleSamplesCarryTheHeadingOfTheirStagePoint) {
+  Scenario s = UnicyclePaperScenario2();
+  // Not the default heading, which faces the first input and so starts with ψ̇ = 0.
+  s.shadowees[0].unicycle.heading = 0.3;
+  const core::LyapunovFunction L(s);
+  const core::StateVector x0 = core::InitialState(s);
+  const core::StateLayout layout(s);
+  LockstepAgent prey(L, 0);
+  LockstepAgent hunter(L, 1);
+  const RobotSample prey0 = prey.Start();
+  const RobotSample hunter0 = hunter.Start();
+  EXPECT_EQ(prey0.heading, x0[layout.heading(0)]);
+  EXPECT_EQ(hunter0.heading, x0[layout.heading(1)]);
+  ASSERT_TRUE(prey.Receive(hunter0));
+  const auto prey1 = prey.TryAdvance();
+  ASSERT_TRUE(prey1.has_value());
+  // X^{0,1} = x_0 + h/2 k0, with k0 = ψ̇ at x_0 of the central field.
+  core::ClosedLoopSystem system(L);
+  core::StateVector dxdt;
+  system(x0, dxdt, 0.0);
+  EXPECT_EQ(prey1->heading, x0[layout.heading(0)] + (0.5 * 0.01) * dxdt[layout.heading(0)]);
+  EXPECT_NE(prey1->heading, prey0.heading);
 }
 
 TEST(LockstepAgentTest, WaitsForMissingPeer) {
@@ -318,6 +451,9 @@ void ExpectRestartIsInvisible(const Scenario& scenario_in, int victim, std::size
       EXPECT_EQ(s.position.x(), x[layout.p(s.robot)]) << "robot " << s.robot << " step " << s.step;
       EXPECT_EQ(s.position.y(), x[layout.p(s.robot) + 1]) << "robot " << s.robot;
     }
+    if (layout.is_unicycle(s.robot)) {
+      EXPECT_EQ(s.heading, x[layout.heading(s.robot)]) << "robot " << s.robot << " step " << s.step;
+    }
     ++compared;
   }
   EXPECT_GT(compared, reference.rows.size() * static_cast<std::size_t>(robots));
@@ -333,6 +469,11 @@ TEST(LockstepAgentRestart, ShadowerResumesFromAnOlderCommittedState) {
 
 TEST(LockstepAgentRestart, ShadoweeResumesFromAnOlderCommittedState) {
   ExpectRestartIsInvisible(testing::PaperScenario2(), /*victim=*/0, 1203, 17);
+}
+
+// A unicycle resumes with the heading of its resume point.
+TEST(LockstepAgentRestart, UnicycleShadowerResumesWithItsHeading) {
+  ExpectRestartIsInvisible(UnicyclePaperScenario2(), /*victim=*/1, 901, 40);
 }
 
 }  // namespace
