@@ -128,6 +128,16 @@ RowAligner::Row RowAligner::RowAt(double t) {
       row.x[layout_.p(i) + 1] = z.y();
     }
     row.velocity[core::Idx(i)] = a.velocity;
+    if (layout_.is_unicycle(i)) {
+      // A unicycle holds (v, ω) over a period: its heading is linear between samples, and its
+      // control point's velocity, constant in its body frame, turns with it.
+      const double turned = w * AngleStep(a.heading, b.heading);
+      row.x[layout_.heading(i)] = a.heading + turned;
+      const double c = std::cos(turned);
+      const double s = std::sin(turned);
+      row.velocity[core::Idx(i)] =
+          Vec2(c * a.velocity.x() - s * a.velocity.y(), s * a.velocity.x() + c * a.velocity.y());
+    }
     row.input[core::Idx(i)] = a.input;
   }
   last_row_t_ = t;

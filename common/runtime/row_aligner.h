@@ -12,9 +12,11 @@
 ///
 /// Interpolation is linear in the state variables of (1): p_k for a shadowee, (r_j, θ_j) for a
 /// shadower (θ unwrapped across ±π), so a shadower stays on its constraint line (θ_j is a
-/// bearing of its shadowee) to first order. Between samples one control period apart the error
-/// is O(Δt²) in the robot's acceleration; a shadowee's position is exact, as it moves with the
-/// velocity of its earlier sample over the period (RealtimeAgent::Step).
+/// bearing of its shadowee) to first order; a unicycle's heading ψ likewise (unwrapped), which is
+/// exact, as it turns at a constant rate over a period (SimulatedPlant). Between samples one
+/// control period apart the error is O(Δt²) in the robot's acceleration; a holonomic shadowee's
+/// position is exact, as it moves with the velocity of its earlier sample over the period
+/// (RealtimeAgent::Step), while a unicycle's control point follows an arc over the period.
 
 #include <cmath>
 #include <deque>
@@ -43,8 +45,9 @@ class RowAligner {
   struct Row {
     double t_s = 0.0;
     core::StateVector x;  ///< the state of (1) at t_s (missing robots' entries are 0)
-    std::vector<Vec2>
-        velocity;              ///< per robot: the velocity it published for the period holding t_s
+    /// Per robot: the velocity it published for the period holding t_s (a unicycle's turned
+    /// with its heading since the period start, as its (v, ω) are held).
+    std::vector<Vec2> velocity;
     std::vector<Vec2> input;   ///< per robot: the input u of (6) of that period
     std::vector<int> missing;  ///< robots with no bracketing samples ≤ max_span apart
     bool complete() const { return missing.empty(); }

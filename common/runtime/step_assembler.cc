@@ -28,6 +28,7 @@ std::optional<StepAssembler::Step> StepAssembler::Next() {
       step.x[layout_.p(robot)] = s.position.x();
       step.x[layout_.p(robot) + 1] = s.position.y();
     }
+    if (layout_.is_unicycle(robot)) step.x[layout_.heading(robot)] = s.heading;
   }
   steps_.erase(it);
   ++next_;

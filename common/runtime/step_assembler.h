@@ -25,7 +25,7 @@ class StepAssembler {
   struct Step {
     std::uint64_t n = 0;
     double t_s = 0.0;
-    core::StateVector x;  ///< the state of (1) at t_n, every robot
+    core::StateVector x;  ///< the state of (1) at t_n, every robot (unicycle headings included)
   };
 
   /// The next step, in order, once every robot's committed state of it has arrived.

@@ -372,6 +372,25 @@ TEST(StepAssemblerTest, HandsOutWholeStepsInOrder) {
   EXPECT_EQ(steps.pending_step(), 3u);
 }
 
+TEST(StepAssemblerTest, PutsUnicycleHeadingsIntoTheState) {
+  core::Scenario s = testing::PaperScenario1();
+  s.shadowers[0].kinematics = core::Kinematics::kUnicycle;
+  StepAssembler steps(s);
+  RobotSample prey;
+  prey.robot = 0;
+  prey.position = {25.0, 0.0};
+  prey.heading = 9.0;  // a holonomic robot's heading has no place in x
+  RobotSample hunter;
+  hunter.robot = 1;
+  hunter.r = 10.0;
+  hunter.heading = -0.75;
+  steps.Add(prey);
+  steps.Add(hunter);
+  const auto step0 = steps.Next();
+  ASSERT_TRUE(step0.has_value());
+  EXPECT_EQ(step0->x, (core::StateVector{25.0, 0.0, 10.0, 0.0, -0.75}));
+}
+
 }  // namespace
 }  // namespace mocam::runtime
 

@@ -9,6 +9,8 @@
 #include <cmath>
 #include <random>
 
+#include "common/core/speed_limits.h"
+#include "common/runtime/plant.h"
 #include "tests/support/paper_scenarios.h"
 
 namespace mocam::runtime {
@@ -222,6 +224,46 @@ TEST(RowAligner, ShadowerAngleIsInterpolatedTheShortWayAcrossPi) {
   ASSERT_TRUE(row);
   EXPECT_NEAR(row->t_s, 0.1, 1e-12);
   EXPECT_NEAR(std::remainder(row->x[3] - kPi, 2 * kPi), 0.0, 1e-12);
+}
+
+// A differential-drive shadowee (docs/MATH.md F) sampled at its period starts, as a real-time
+// agent publishes it: its heading is interpolated exactly (its turn rate is held over a
+// period), the short way across ±π, and its velocity at a row turns with it, so that the row's
+// forward speed and turn rate are the commanded ones.
+TEST(RowAligner, UnicycleHeadingAndVelocityFollowTheHeldCommand) {
+  core::Scenario s = testing::PaperScenario1();
+  s.shadowees[0].kinematics = core::Kinematics::kUnicycle;
+  s.shadowees[0].unicycle.look_ahead = 0.2;
+  const core::StateLayout layout(s);
+  ASSERT_TRUE(layout.is_unicycle(0));
+  RowAligner a(s, 0.1, 0.5, 1.0);
+  SimulatedUnicycle plant({1.0, 2.0}, kPi - 0.05, 0.2);
+  const double dt = 0.3;  // rows at 0.1, 0.2 fall inside the first period
+  const Vec2 u(-0.4, -0.3);
+  const core::UnicycleCommand c = core::UnicycleCommandFor(u, plant.Heading(), 0.2);
+  ASSERT_GT(c.omega * dt, 0.05);  // the heading crosses π within the period
+  for (int n = 0; n <= 1; ++n) {
+    RobotSample sample;
+    sample.robot = 0;
+    sample.t_s = n * dt;
+    sample.position = plant.Position();
+    sample.heading = plant.Heading();
+    sample.velocity = u;
+    a.Add(sample);
+    plant.Command(u, dt);
+  }
+  a.Add(Shadower(0.0));
+  a.Add(Shadower(0.3));
+  for (double t : {0.0, 0.1, 0.2}) {
+    const auto row = a.Next();
+    ASSERT_TRUE(row);
+    ASSERT_NEAR(row->t_s, t, 1e-12);
+    const double psi = row->x[layout.heading(0)];
+    EXPECT_NEAR(std::remainder(psi - (kPi - 0.05 + c.omega * t), 2 * kPi), 0.0, 1e-12) << t;
+    const core::UnicycleCommand at_row = core::UnicycleCommandFor(row->velocity[0], psi, 0.2);
+    EXPECT_NEAR(at_row.v, c.v, 1e-12) << t;
+    EXPECT_NEAR(at_row.omega, c.omega, 1e-12) << t;
+  }
 }
 
 }  // namespace
