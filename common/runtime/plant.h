@@ -3,7 +3,8 @@
 /// @file
 /// The seam between a robot's controller and its body. An agent computes a world-frame velocity
 /// command from (6) and hands it to its Plant; the Plant reports the measured position. The
-/// simulated plant integrates the command exactly; a real robot's plant forwards the command to
+/// simulated plants integrate the command exactly (a point mass; a unicycle with its (v, ω) held
+/// over the period, docs/MATH.md F); a real robot's plant forwards the command to
 /// the robot's driver (velocity in, measured pose out) without any change to the control code
 /// (services::DriverPlant over DDS; docs/DDS.md, "Robot drivers"). A plant whose measurement is
 /// missing or too old is not Fresh: the agent then holds still, as for a stale peer.
@@ -14,6 +15,7 @@
 #include <string>
 
 #include "common/core/scenario.h"
+#include "common/core/speed_limits.h"
 
 namespace mocam::runtime {
 
@@ -22,9 +24,12 @@ using core::Vec2;
 class Plant {
  public:
   virtual ~Plant() = default;
-  /// The measured position, m, world frame.
+  /// The measured position, m, world frame: a unicycle's control point z (docs/MATH.md F).
   virtual Vec2 Position() const = 0;
-  /// Applies the world velocity command `velocity` (m/s) for `dt_s` seconds of scenario time.
+  /// The measured heading ψ, rad, of a unicycle; 0 for a point mass.
+  virtual double Heading() const { return 0.0; }
+  /// Applies the world velocity command `velocity` (m/s; of the control point for a unicycle)
+  /// for `dt_s` seconds of scenario time.
   virtual void Command(const Vec2& velocity, double dt_s) = 0;
   /// True if Position() is a current measurement. Otherwise false, with `why` (if not null) set
   /// to a short reason naming what is missing or how old it is (published as the hold reason).
@@ -42,6 +47,43 @@ class SimulatedPlant final : public Plant {
 
  private:
   Vec2 position_;
+};
+
+/// A differential drive (docs/MATH.md F): pose (x, y, ψ) of its wheel axle, reported as its
+/// control point z = (x, y) + ℓ e(ψ) and heading ψ. A command u, the wanted velocity of z, is
+/// turned into the forward speed and turn rate (v, ω) = (u · e(ψ), u · e⊥(ψ) / ℓ) at the heading
+/// at the period start (core::UnicycleCommandFor), so that ż = u at that instant; (v, ω) are held
+/// for the period, as a wheel controller would, and the pose is integrated exactly on the arc.
+/// Limits that hold for u at ψ therefore hold for (v, ω) over the whole period.
+class SimulatedUnicycle final : public Plant {
+ public:
+  /// `control_point` z(0), `heading` ψ(0), look-ahead `look_ahead` ℓ > 0.
+  SimulatedUnicycle(const Vec2& control_point, double heading, double look_ahead)
+      : axle_(control_point - look_ahead * core::UnitVector(heading)),
+        heading_(heading),
+        look_ahead_(look_ahead) {}
+  Vec2 Position() const override { return axle_ + look_ahead_ * core::UnitVector(heading_); }
+  double Heading() const override { return heading_; }
+  void Command(const Vec2& velocity, double dt_s) override {
+    command_ = core::UnicycleCommandFor(velocity, heading_, look_ahead_);
+    const double turn = command_.omega * dt_s;
+    // The chord of the arc, v dt sinc(ω dt / 2) along ψ + ω dt / 2: exact for every ω, and
+    // free of the 1/ω of the textbook form as ω → 0.
+    const double half = 0.5 * turn;
+    const double sinc = std::abs(half) < 1e-4 ? 1.0 - half * half / 6.0 : std::sin(half) / half;
+    axle_ += (command_.v * dt_s * sinc) * core::UnitVector(heading_ + half);
+    heading_ += turn;
+  }
+  /// The simulated plant is its own measurement: always fresh.
+  bool Fresh(std::string* /*why*/) const override { return true; }
+  /// The forward speed and turn rate of the last command, m/s and rad/s.
+  const core::UnicycleCommand& last_command() const { return command_; }
+
+ private:
+  Vec2 axle_;
+  double heading_;
+  double look_ahead_;
+  core::UnicycleCommand command_;
 };
 
 /// The freshness rule of a measured plant (services::DriverPlant): a measurement `age_s` old

@@ -5,6 +5,7 @@
 
 #include "common/core/index.h"
 #include "common/core/robot_ids.h"
+#include "common/core/speed_limits.h"
 #include "common/core/staleness.h"
 
 namespace mocam::runtime {
@@ -43,6 +44,7 @@ RobotSample RealtimeAgent::Current(double t_s) const {
     s.r = d.norm();
     s.theta = std::atan2(d.y(), d.x());
   }
+  s.heading = plant_->Heading();
   s.input = last_input_;
   s.velocity = last_velocity_;
   return s;
@@ -90,6 +92,8 @@ RealtimeAgent::Tick RealtimeAgent::Step(
       x_[layout_.p(peer)] = s.position.x();
       x_[layout_.p(peer) + 1] = s.position.y();
     }
+    // A shadowee's scale reads its unicycle chasers' headings (their limits turn with them).
+    if (layout_.is_unicycle(peer)) x_[layout_.heading(peer)] = s.heading;
     if (is_shadower_ && peer == scenario.shadowers[Idx(shadower_index_)].chases) chased = state;
   }
 
@@ -106,7 +110,12 @@ RealtimeAgent::Tick RealtimeAgent::Step(
       x_[layout_.p(robot_)] = z.x();
       x_[layout_.p(robot_) + 1] = z.y();
     }
-    if (!core::ShareInput(L_, robot_, x_, &ws_, &input)) {
+    const double heading = plant_->Heading();
+    if (layout_.is_unicycle(robot_)) x_[layout_.heading(robot_)] = heading;
+    // A shadower's scale sees the tangential velocity its shadowee's motion forces on it; in
+    // real time that motion is the shadowee's published velocity (docs/MATH.md E).
+    const Vec2 u_chased = chased ? chased->sample.velocity : Vec2::Zero();
+    if (!core::ShareInput(L_, robot_, x_, &ws_, &input, u_chased)) {
       tick.holding = true;
       tick.reason = "state outside the domain D of L";
     } else if (is_shadower_) {
@@ -121,6 +130,11 @@ RealtimeAgent::Tick RealtimeAgent::Step(
       const Vec2 q_next =
           me.focal_point + r_next * core::UnitVector(std::atan2(bearing.y(), bearing.x()));
       command = (q_next - z) / dt_s;
+      // The bearing form moves the shadower with its shadowee as last published; with stale
+      // inputs that may ask more than its limits allow: scaled down uniformly to them, which
+      // leaves it behind its line for a moment rather than over its limits.
+      const double gauge = core::LimitsOf(scenario, robot_, heading).Gauge(command);
+      if (gauge > 1.0) command /= gauge;
       last_input_ = input.u;
     } else {
       command = input.u;  // (1): ṗ_k = u_k

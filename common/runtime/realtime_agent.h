@@ -11,6 +11,12 @@
 /// shadowee's published velocity over the sample's age and the period, so it cannot drift; its
 /// new distance integrates ṙ = u_j · e(θ_j) of (1). L(t) is then non-increasing only within a
 /// tolerance that grows with the delays (measured by the tests).
+///
+/// Every command is within the robot's limits (docs/MATH.md E, F) at its heading at the period
+/// start: a shadowee's input carries its scale; a shadower's bearing-form command, which follows
+/// its shadowee's last published motion, is scaled down uniformly to its limits when it would
+/// exceed them. A unicycle's plant turns the command into (v, ω) at that heading and holds them
+/// over the period (SimulatedUnicycle), so they stay within limits throughout.
 
 #include <functional>
 #include <optional>

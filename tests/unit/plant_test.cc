@@ -35,6 +35,63 @@ TEST(SimulatedPlantTest, AlwaysFresh) {
   EXPECT_EQ(why, "untouched");
 }
 
+// A differential drive (docs/MATH.md F): the control point starts where it is put, the command
+// becomes (v, ω) at the period-start heading, so the control point starts at exactly the
+// commanded velocity, and the held (v, ω) move the axle on the exact arc.
+TEST(SimulatedUnicycleTest, ControlPointFollowsTheCommandAndTheAxleItsArc) {
+  const double l = 0.2;
+  const Vec2 z0(1.0, -2.0);
+  const double psi0 = 2.5;
+  SimulatedUnicycle plant(z0, psi0, l);
+  EXPECT_TRUE(plant.Position().isApprox(z0, 1e-15));
+  EXPECT_EQ(plant.Heading(), psi0);
+  std::string why;
+  EXPECT_TRUE(plant.Fresh(&why));
+
+  const Vec2 u(0.7, -0.4);
+  const core::UnicycleCommand c = core::UnicycleCommandFor(u, psi0, l);
+  // ż(0) = u: a tiny period moves the control point by u dt to first order.
+  SimulatedUnicycle probe(z0, psi0, l);
+  const double tiny = 1e-7;
+  probe.Command(u, tiny);
+  EXPECT_LT(((probe.Position() - z0) / tiny - u).norm(), 1e-6);
+
+  const double dt = 0.8;
+  plant.Command(u, dt);
+  EXPECT_EQ(plant.last_command().v, c.v);
+  EXPECT_EQ(plant.last_command().omega, c.omega);
+  EXPECT_DOUBLE_EQ(plant.Heading(), psi0 + c.omega * dt);
+  // The axle (x, y) = z − ℓ e(ψ) on the circle of radius v / ω.
+  const Vec2 axle0 = z0 - l * core::UnitVector(psi0);
+  const double psi1 = psi0 + c.omega * dt;
+  const Vec2 axle1 = axle0 + (c.v / c.omega) * Vec2(std::sin(psi1) - std::sin(psi0),
+                                                    std::cos(psi0) - std::cos(psi1));
+  EXPECT_LT((plant.Position() - (axle1 + l * core::UnitVector(psi1))).norm(), 1e-14);
+}
+
+TEST(SimulatedUnicycleTest, StraightWithoutTurnAndTurnsOnTheSpotWithoutSpeed) {
+  const double l = 0.1;
+  SimulatedUnicycle straight({0.0, 0.0}, 0.0, l);
+  straight.Command({0.5, 0.0}, 2.0);  // along the heading: v = 0.5, ω = 0
+  EXPECT_EQ(straight.last_command().omega, 0.0);
+  EXPECT_TRUE(straight.Position().isApprox(Vec2(1.0, 0.0), 1e-15));
+  EXPECT_EQ(straight.Heading(), 0.0);
+
+  SimulatedUnicycle spin({0.0, 0.0}, 0.0, l);
+  spin.Command({0.0, 0.1}, M_PI);  // across: v = 0, ω = 1 rad/s for π s
+  EXPECT_EQ(spin.last_command().v, 0.0);
+  EXPECT_NEAR(spin.Heading(), M_PI, 1e-15);
+  // The axle stays at (−ℓ, 0); the control point swings round to the other side of it.
+  EXPECT_LT((spin.Position() - Vec2(-2.0 * l, 0.0)).norm(), 1e-15);
+
+  // A small turn takes the series branch of sinc and agrees with the arc.
+  SimulatedUnicycle slight({0.0, 0.0}, 0.0, l);
+  slight.Command({1.0, 1e-6}, 1.0);
+  const double w = slight.last_command().omega;
+  const Vec2 axle = (1.0 / w) * Vec2(std::sin(w), 2.0 * std::pow(std::sin(0.5 * w), 2));
+  EXPECT_LT((slight.Position() - (Vec2(-l, 0.0) + axle + l * core::UnitVector(w))).norm(), 1e-12);
+}
+
 /// A plant whose measurement the test controls: moves as commanded, fresh or not at will.
 class MeasuredPlant final : public Plant {
  public:
