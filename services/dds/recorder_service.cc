@@ -9,6 +9,7 @@
 #include "common/core/robot_ids.h"
 #include "common/core/scenario_writer.h"
 #include "common/core/simulator.h"
+#include "common/core/speed_limits.h"
 #include "common/dds/conversions.h"
 #include "common/dds/identity.h"
 #include "common/io/figures.h"
@@ -43,6 +44,20 @@ using std::chrono::milliseconds;
 constexpr double kLockstepLTolerance = 1e-12;
 constexpr double kRealtimeLTolerance = 1e-3;
 
+/// A real-time row's unicycle v and ω from the velocity the robot published for it (the row
+/// carries the published velocities, not the law's at the interpolated state), at its heading.
+void UnicycleRatesFromVelocity(const core::Scenario& scenario, core::TraceRow* row) {
+  const core::StateLayout layout(scenario);
+  for (int i = 0; i < layout.num_robots(); ++i) {
+    if (!layout.is_unicycle(i)) continue;
+    const core::UnicycleCommand c =
+        core::UnicycleCommandFor(row->velocity[core::Idx(i)], row->heading[core::Idx(i)],
+                                 core::BodyOf(scenario, i).unicycle->look_ahead);
+    row->forward_speed[core::Idx(i)] = c.v;
+    row->turn_rate[core::Idx(i)] = c.omega;
+  }
+}
+
 class Recorder {
  public:
   Recorder(const RecorderOptions& options, const std::shared_ptr<dds::Participant>& participant,
@@ -55,7 +70,8 @@ class Recorder {
         observer_(run_),
         system_(observer_.L()),
         monitor_(observer_.L(), observer_.lockstep() ? kLockstepLTolerance : kRealtimeLTolerance),
-        trace_(io::RunFile(options.out_dir, io::kTraceFileName), scenario_) {
+        trace_(io::RunFile(options.out_dir, io::kTraceFileName), scenario_),
+        commanded_(scenario_) {
     // Real time: the raw record of every admitted sample beside the interpolated rows.
     if (!observer_.lockstep()) samples_.emplace(io::RunFile(options.out_dir, io::kSamplesFileName));
     std::ofstream(io::RunFile(options.out_dir, io::kScenarioFileName))
@@ -81,6 +97,11 @@ class Recorder {
           if (const auto sample = observer_.OnState(*a)) {
             end.OnSample(Clock::now());
             newest_t_ = std::max(newest_t_, sample->t_s);
+            // Real time: each sample holds the command of its period and the heading at its
+            // start, from which a unicycle's (v, ω) were formed: every command is seen.
+            if (!observer_.lockstep()) {
+              commanded_.Add(sample->robot, sample->velocity, sample->heading);
+            }
             if (samples_) {
               samples_->Append({a->topic_robot_id, a->data.incarnation(), a->data.sequence_number(),
                                 sample->step, sample->t_s, sample->position, sample->velocity,
@@ -163,6 +184,8 @@ class Recorder {
   void RecordStep(std::uint64_t n, double t, const core::StateVector& x, std::size_t stride) {
     const core::TraceRow row = core::MakeTraceRow(system_, scenario_, t, x);
     const core::InstantMeasures& m = monitor_.Add(t, row.position, row.L);
+    // The commanded motion at every committed step (core::Simulate sees every RK4 stage too).
+    commanded_.Add(row.velocity, row.heading);
     const bool last = observer_.EndsRun(m, n, t);
     if (n % stride == 0 || last) trace_.Append(row);
     if (last) {
@@ -197,6 +220,7 @@ class Recorder {
     core::TraceRow row = core::MakeTraceRow(system_, scenario_, aligned.t_s, aligned.x);
     row.velocity = aligned.velocity;  // as the robots published them
     row.input = aligned.input;
+    UnicycleRatesFromVelocity(scenario_, &row);
     monitor_.Add(aligned.t_s, row.position, row.L);
     trace_.Append(row);
     last_row_t_ = aligned.t_s;
@@ -234,8 +258,10 @@ class Recorder {
     meta.stop_reason = stop_reason_;
     meta.integration = scenario_.integration;
     meta.measured_at = observer_.lockstep() ? "integration steps" : "recorded instants";
+    core::RunSummary summary = monitor_.summary();
+    summary.commanded_peak = commanded_.peaks();
     io::WriteJsonFile(io::RunFile(options_.out_dir, io::kSummaryFileName),
-                      io::SummaryJson(monitor_.summary(), scenario_, meta));
+                      io::SummaryJson(summary, scenario_, meta));
     if (!options_.plot) return;
     if (trace_.rows_written() == 0) {
       Log("figures: not drawn, the trace has no rows");
@@ -256,6 +282,9 @@ class Recorder {
   core::ClosedLoopSystem system_;
   core::RunMonitor monitor_;
   io::TraceCsvWriter trace_;
+  /// Every robot's largest commanded motion: lock-step at every committed step, real time at
+  /// every admitted sample.
+  core::CommandedPeakMonitor commanded_;
   std::optional<io::SamplesCsvWriter> samples_;  // real time
   std::unique_ptr<StateReaders> readers_;
   double newest_t_ = 0.0;  // newest admitted sample time (real time)
