@@ -248,12 +248,23 @@ int Agent::RunLockstep() {
 }
 
 int Agent::RunRealtime() {
+  const core::StateVector x0 = core::InitialState(scenario_);
   std::vector<core::Vec2> z;
-  core::RobotPositions(scenario_, core::InitialState(scenario_), &z);
-  runtime::SimulatedPlant simulated(resume_ ? resume_->position : z[core::Idx(robot_)]);
+  core::RobotPositions(scenario_, x0, &z);
+  const core::Vec2 z0 = resume_ ? resume_->position : z[core::Idx(robot_)];
+  // The simulated body: a point mass, or a differential drive whose control point is z.
+  std::unique_ptr<runtime::Plant> simulated;
+  const core::StateLayout& layout = L_.layout();
+  if (layout.is_unicycle(robot_)) {
+    const double psi0 = resume_ ? resume_->heading : x0[layout.heading(robot_)];
+    simulated = std::make_unique<runtime::SimulatedUnicycle>(
+        z0, psi0, core::BodyOf(scenario_, robot_).unicycle->look_ahead);
+  } else {
+    simulated = std::make_unique<runtime::SimulatedPlant>(z0);
+  }
   // With a driver plant, a pose that is missing or stale makes the agent hold (Plant::Fresh).
   runtime::Plant* plant =
-      driver_plant_ ? static_cast<runtime::Plant*>(driver_plant_.get()) : &simulated;
+      driver_plant_ ? static_cast<runtime::Plant*>(driver_plant_.get()) : simulated.get();
   if (driver_plant_) {
     Log("plant: the driver of " + id_ + " on " + dds::RobotCmdVelTopic(id_) + " and " +
         dds::RobotPoseTopic(id_));

@@ -47,6 +47,19 @@ int RunAgent(const AgentOptions& options) {
     LogError(why);
     return 2;
   }
+  if (options.plant == PlantKind::kDriver &&
+      core::BodyOf(run->scenario, robot).kinematics == core::Kinematics::kUnicycle) {
+    // The driver seam carries a point mass's world velocity and position (docs/DDS.md): a
+    // differential drive's heading, forward speed and turn rate, and so its limits, are not on it.
+    const std::string why = "--plant driver: robot " + options.robot_id +
+                            " is a unicycle (kinematics: unicycle), and the driver protocol "
+                            "(cmd_vel, pose) carries only a point mass's world velocity and "
+                            "position, not its heading, forward speed and turn rate; run it with "
+                            "--plant sim";
+    status.Publish(msg::PROCESS_FAILED, why);
+    LogError(why);
+    return 2;
+  }
   // Process status: only a lock-step agent reads it, to follow the recorder's progress and
   // notice its loss (RecorderWindow); not reading it elsewhere keeps the status topic from being
   // all-to-all (docs/PERFORMANCE.md, "Scale on one host"). Statuses are transient local, so the
