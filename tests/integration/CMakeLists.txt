@@ -69,6 +69,16 @@ mocam_integration_test(late_joining_agent ARGS ${S}/paper-scenario-1.yaml lockst
 mocam_integration_test(rogue_flood ARGS ${S}/paper-scenario-2.yaml lockstep
   ENV ROGUE_TARGET=prey ROGUE_AS=hunter EXPECT_EQUAL_TO_SIMULATE=1)
 mocam_integration_test(launcher_paper1 SCRIPT launcher_run.sh ARGS ${S}/paper-scenario-1.yaml)
+# Differential drives and speed limits that bind (docs/MATH.md E, F): lock-step equals `mocam
+# simulate` to the bit, headings, v and ω included; real time converges with every commanded
+# speed and turn rate within its limit, and the unicycle's agent refuses a driver plant.
+set(T ${PROJECT_SOURCE_DIR}/tests/scenarios)
+mocam_integration_test(lockstep_unicycles_binding_limits
+  ARGS ${T}/unicycles-binding-limits.yaml lockstep
+  ENV EXPECT_EQUAL_TO_SIMULATE=1 TRACE_TOLERANCE=0 EXPECT_LIMITS_HELD=1)
+mocam_integration_test(realtime_unicycles_binding_limits
+  ARGS ${T}/unicycles-binding-limits.yaml realtime --time-scale 5 --rate 50
+  ENV EXPECT_L_MONOTONE=1 EXPECT_LIMITS_HELD=1 REFUSED_DRIVER=hunter)
 
 # Faults (docs/RELIABILITY.md); figures go to build/reliability/*.tsv.
 set(MOCAM_RELIABILITY_DIR ${CMAKE_BINARY_DIR}/reliability)

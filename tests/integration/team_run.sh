@@ -4,9 +4,13 @@
 #
 #   team_run.sh SCENARIO MODE [coordinator options...]   (MODE from-scenario: its run.mode)
 #
-# Environment knobs: LATE_AGENT=<id> and LATE_DELAY=<s> start that agent late; ROGUE_TARGET and
+# Environment knobs: REFUSED_DRIVER=<id> first checks that the agent of that unicycle robot
+# refuses `--plant driver` (exit 2, the robot named) in a real-time run of the scenario;
+# LATE_AGENT=<id> and LATE_DELAY=<s> start that agent late; ROGUE_TARGET and
 # ROGUE_AS run mocam_rogue against the run; EXPECT_EQUAL_TO_SIMULATE=1 compares the trace with
-# `mocam simulate` to 1e-9; EXPECT_L_MONOTONE=1 requires the recorder's verdict that L never
+# `mocam simulate` to TRACE_TOLERANCE (default 1e-9; 0: to the bit); EXPECT_LIMITS_HELD=1 requires
+# every commanded speed and turn rate in trace.csv and summary.json within the robot's limits, and
+# some limit reached (limits_check.py, docs/MATH.md E, F); EXPECT_L_MONOTONE=1 requires the recorder's verdict that L never
 # rose between recorded rows by more than its tolerance (real time: 1e-3 · max(1, L), the
 # recorder's kRealtimeLTolerance, docs/RELIABILITY.md "Real-time L tolerance").
 here=$(cd "$(dirname "$0")" && pwd)
@@ -15,6 +19,19 @@ scenario=$1; mode=$2; shift 2
 
 mode_args=()
 [[ $mode != from-scenario ]] && mode_args=(--mode "$mode")  # else the run block decides
+
+if [[ -n ${REFUSED_DRIVER:-} ]]; then
+  # The driver seam speaks a point mass's world velocity: a unicycle's agent refuses it.
+  start refusing_coordinator "$MOCAM" coordinator "$scenario" --mode realtime --no-recorder \
+    --ready-timeout 60
+  start refused_agent "$MOCAM" agent --id "$REFUSED_DRIVER" --plant driver
+  wait_for refused_agent 60
+  ((STATUS == 2)) || fail "--plant driver for unicycle $REFUSED_DRIVER: exit $STATUS, expected 2"
+  grep -q -- "--plant driver: robot $REFUSED_DRIVER is a unicycle" "$WORK/refused_agent.log" ||
+    fail "no clear error for --plant driver with unicycle $REFUSED_DRIVER"
+  kill -TERM "$(pid_of refusing_coordinator)"
+  wait_for refusing_coordinator 30
+fi
 start coordinator "$MOCAM" coordinator "$scenario" "${mode_args[@]}" "$@"
 start recorder "$MOCAM" recorder --out "$WORK/run"
 for id in $(robot_ids "$scenario"); do
@@ -43,8 +60,12 @@ done
 
 if [[ ${EXPECT_EQUAL_TO_SIMULATE:-0} == 1 ]]; then
   "$MOCAM" simulate "$scenario" --out "$WORK/sim" --no-plot --quiet >/dev/null
-  "$MOCAM_TRACE_COMPARE" "$WORK/run/trace.csv" "$WORK/sim/trace.csv" --tolerance 1e-9 ||
-    fail "the distributed trace differs from mocam simulate"
+  "$MOCAM_TRACE_COMPARE" "$WORK/run/trace.csv" "$WORK/sim/trace.csv" \
+    --tolerance "${TRACE_TOLERANCE:-1e-9}" || fail "the distributed trace differs from mocam simulate"
+fi
+if [[ ${EXPECT_LIMITS_HELD:-0} == 1 ]]; then
+  python3 "$here/limits_check.py" "$WORK/run" --expect-binding ||
+    fail "a commanded speed or turn rate exceeds its robot's limit (or none reached one)"
 fi
 if [[ ${EXPECT_L_MONOTONE:-0} == 1 ]]; then
   grep -E '"(L_monotone|L_monotone_tolerance|max_L_increase|max_ccl_deviation|t_end)"' \
