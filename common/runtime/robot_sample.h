@@ -18,10 +18,10 @@ struct RobotSample {
   /// Lock-step: the RK4 stage s = 0..3 whose stage point X^{n,s} `position`/`r`/`theta` hold
   /// (s = 0 is the committed state x_n). Real time: always 0.
   int stage = 0;
-  double t_s = 0.0;     ///< scenario time of the state, s
-  Vec2 position{0, 0};  ///< z: p_k or q_j, m, world
-  double r = 0.0;       ///< shadower: r_j, m
-  double theta = 0.0;   ///< shadower: θ_j, rad
+  double t_s = 0.0;      ///< scenario time of the state, s
+  Vec2 position{0, 0};   ///< z: p_k or q_j, m, world
+  double r = 0.0;        ///< shadower: r_j, m
+  double theta = 0.0;    ///< shadower: θ_j, rad
   double heading = 0.0;  ///< unicycle: ψ, rad (docs/MATH.md F); 0 for a holonomic robot
   /// Lock-step: the robot's input u of (6) at its previous stage point (zero in the very first
   /// sample). Real time: the input applied over the last period. m/s, world.
