@@ -3,7 +3,8 @@
 /// @file
 /// The figures of a run, drawn by gnuplot from trace.csv: paths.png (the paper's Figs. 3 and 5:
 /// every robot's path, the camouflage constraint lines at a few instants, obstacles, targets,
-/// focal points) and lyapunov.png (Figs. 4 and 6: L(t) and L̇(t)).
+/// focal points, and each unicycle's body and heading at those instants) and lyapunov.png
+/// (Figs. 4 and 6: L(t) and L̇(t)).
 ///
 /// The figures are not drawn here: a gnuplot script, figures.gp, is generated into the run
 /// directory and gnuplot is run on it in that directory. The script names its files relative to
