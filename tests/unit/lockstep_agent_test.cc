@@ -12,6 +12,7 @@
 #include <memory>
 #include <vector>
 
+#include "common/core/scenario_loader.h"
 #include "common/core/simulator.h"
 #include "common/core/speed_limits.h"
 #include "common/runtime/step_assembler.h"
@@ -288,6 +289,22 @@ TEST(LockstepAgentTest, MixedTeamWithLimitsEqualsCentralRk4ToTheBit) {
   }
   EXPECT_GE(binding, 2);
   EXPECT_EQ(MaxDeviation(s, 10.0), 0.0);
+}
+
+// The deploy scenarios with differential drives and speed limits, over their first seconds, where
+// the limits bind (their descriptions say so; checked here too).
+TEST(LockstepAgentTest, DeployScenariosWithUnicyclesEqualCentralRk4ToTheBit) {
+  for (const char* name : {"paper-scenario-2-unicycle-hunter", "mixed-team-speed-limits"}) {
+    SCOPED_TRACE(name);
+    const Scenario s = core::LoadScenarioFile(std::string(MOCAM_SOURCE_DIR) + "/deploy/scenarios/" +
+                                              name + ".yaml");
+    const std::vector<double> gauges = LargestGauges(s, 5.0);
+    double largest = 0.0;
+    for (double g : gauges) largest = std::max(largest, g);
+    EXPECT_GE(largest, 1.0 - 1e-9);
+    EXPECT_LE(largest, 1.0 + 1e-12);
+    EXPECT_EQ(MaxDeviation(s, 5.0), 0.0);
+  }
 }
 
 TEST(LockstepAgentTest, UnicycleSamplesCarryTheHeadingOfTheirStagePoint) {
