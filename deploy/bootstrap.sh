@@ -17,7 +17,7 @@ packages=(
   libeigen3-dev libyaml-cpp-dev libboost-dev libcli11-dev nlohmann-json3-dev libspdlog-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
-  gnuplot-nox iproute2 procps
+  gnuplot-nox iproute2 procps python3
   clang-format-14 clang-tidy-14
 )
 
