@@ -35,6 +35,37 @@ inline void MakeMixed(Random& rng, core::Scenario* s, double unicycle_probabilit
   for (core::Shadower& r : s->shadowers) convert(r);
 }
 
+/// `s` with every speed and turn-rate limit removed: the unscaled law, to compare with.
+inline core::Scenario WithoutLimits(core::Scenario s) {
+  for (core::Shadowee& e : s.shadowees) {
+    e.max_speed.reset();
+    e.unicycle.max_turn_rate.reset();
+  }
+  for (core::Shadower& r : s.shadowers) {
+    r.max_speed.reset();
+    r.unicycle.max_turn_rate.reset();
+  }
+  return s;
+}
+
+/// The paper's scenario 2 with both robots unicycles whose forward-speed and turn-rate limits
+/// bind (the hunter's speed limit below what the prey's motion alone would ask of it, so the
+/// prey's scale is held down by its chaser's limits).
+inline core::Scenario UnicyclePaperScenario2() {
+  core::Scenario s = PaperScenario2();
+  for (auto* body : {&s.shadowees[0].unicycle, &s.shadowers[0].unicycle}) {
+    body->look_ahead = 0.2;
+    body->max_turn_rate = 1.5;
+  }
+  s.shadowees[0].kinematics = core::Kinematics::kUnicycle;
+  s.shadowees[0].safety_radius = 0.2;
+  s.shadowees[0].max_speed = 0.6;
+  s.shadowers[0].kinematics = core::Kinematics::kUnicycle;
+  s.shadowers[0].safety_radius = 0.2;
+  s.shadowers[0].max_speed = 0.5;
+  return s;
+}
+
 /// A random state of RandomState with uniform headings for the unicycles.
 inline core::StateVector RandomMixedState(const core::Scenario& s, Random& rng,
                                           const RandomStateOptions& o = {}) {
@@ -52,13 +83,7 @@ inline std::vector<StateSample> MixedSamples(std::uint64_t seed, int scenarios, 
   Random rng(seed);
   std::vector<StateSample> out;
   for (int n = 0; n < scenarios; ++n) {
-    RandomScenarioOptions o;
-    o.num_shadowees = rng.Int(1, 3);
-    o.num_shadowers = rng.Int(1, 5);
-    o.num_obstacles = rng.Int(0, 3);
-    o.speed_limits = true;
-    if (n % 5 == 0) o.eta = 0.0;
-    core::Scenario s = RandomScenario(rng, o);
+    core::Scenario s = RandomScenario(rng, MultiRobotOptions(rng, n, /*speed_limits=*/true));
     MakeMixed(rng, &s);
     for (int m = 0; m < per_scenario; ++m) out.push_back({s, RandomMixedState(s, rng)});
   }

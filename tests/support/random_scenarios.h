@@ -392,20 +392,25 @@ inline std::vector<StateSample> PaperSamples(std::uint64_t seed, int count) {
   return out;
 }
 
-/// Random multi-robot scenarios (1–3 shadowees, 1–5 shadowers, 0–3 obstacles, every fifth with
-/// η = 0), `per_scenario` random states in D each.
+/// The options of the n-th random multi-robot scenario: 1–3 shadowees, 1–5 shadowers, 0–3
+/// obstacles, every fifth with η = 0.
+inline RandomScenarioOptions MultiRobotOptions(Random& rng, int n, bool speed_limits) {
+  RandomScenarioOptions o;
+  o.num_shadowees = rng.Int(1, 3);
+  o.num_shadowers = rng.Int(1, 5);
+  o.num_obstacles = rng.Int(0, 3);
+  o.speed_limits = speed_limits;
+  if (n % 5 == 0) o.eta = 0.0;
+  return o;
+}
+
+/// Random multi-robot scenarios (MultiRobotOptions), `per_scenario` random states in D each.
 inline std::vector<StateSample> MultiRobotSamples(std::uint64_t seed, int scenarios,
                                                   int per_scenario, bool speed_limits = false) {
   Random rng(seed);
   std::vector<StateSample> out;
   for (int n = 0; n < scenarios; ++n) {
-    RandomScenarioOptions o;
-    o.num_shadowees = rng.Int(1, 3);
-    o.num_shadowers = rng.Int(1, 5);
-    o.num_obstacles = rng.Int(0, 3);
-    o.speed_limits = speed_limits;
-    if (n % 5 == 0) o.eta = 0.0;
-    const core::Scenario s = RandomScenario(rng, o);
+    const core::Scenario s = RandomScenario(rng, MultiRobotOptions(rng, n, speed_limits));
     for (int m = 0; m < per_scenario; ++m) out.push_back({s, RandomState(s, rng)});
   }
   return out;

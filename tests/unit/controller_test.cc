@@ -444,15 +444,7 @@ TEST(ControllerTest, SpeedLimitsBoundTheTrueVelocityAndKeepLyapunovDecrease) {
   int limited_by_chaser = 0;
   for (const Sample& sample : samples) {
     const Scenario& s = sample.scenario;
-    Scenario free = s;
-    for (Shadowee& e : free.shadowees) {
-      e.max_speed.reset();
-      e.unicycle.max_turn_rate.reset();
-    }
-    for (Shadower& r : free.shadowers) {
-      r.max_speed.reset();
-      r.unicycle.max_turn_rate.reset();
-    }
+    const Scenario free = testing::WithoutLimits(s);
     const LyapunovFunction L(s);
     const LyapunovFunction L_free(free);
     const StateLayout& layout = L.layout();

@@ -274,15 +274,7 @@ TEST(StateTest, InitialHeadingIsGivenOrThatOfTheFreeVelocity) {
     const StateLayout layout(s);
     const StateVector x0 = InitialState(s);
     ASSERT_EQ(x0.size(), layout.size());
-    Scenario free = s;
-    for (Shadowee& e : free.shadowees) {
-      e.max_speed.reset();
-      e.unicycle.max_turn_rate.reset();
-    }
-    for (Shadower& r : free.shadowers) {
-      r.max_speed.reset();
-      r.unicycle.max_turn_rate.reset();
-    }
+    const Scenario free = testing::WithoutLimits(s);
     const LyapunovFunction L_free(free);
     ControllerWorkspace ws;
     std::vector<Vec2> u;

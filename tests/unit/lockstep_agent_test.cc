@@ -16,6 +16,7 @@
 #include "common/core/simulator.h"
 #include "common/core/speed_limits.h"
 #include "common/runtime/step_assembler.h"
+#include "tests/support/mixed_teams.h"
 #include "tests/support/paper_scenarios.h"
 
 namespace mocam::runtime {
@@ -185,24 +186,6 @@ TEST(LockstepAgentTest, EveryRobotAdvancesOnThePeersSamplesOfTheSameStage) {
   EXPECT_EQ(hunter.waiting_for(), 0);
 }
 
-// Differential drives and speed limits (docs/MATH.md E, F): paper scenario 2 with both robots
-// unicycles whose forward-speed and turn-rate limits bind, the shadowee's scale held down by its
-// shadower's limits. Lock-step must still equal the central run to the bit, headings included.
-Scenario UnicyclePaperScenario2() {
-  Scenario s = testing::PaperScenario2();
-  for (auto* body : {&s.shadowees[0].unicycle, &s.shadowers[0].unicycle}) {
-    body->look_ahead = 0.2;
-    body->max_turn_rate = 1.5;
-  }
-  s.shadowees[0].kinematics = core::Kinematics::kUnicycle;
-  s.shadowees[0].safety_radius = 0.2;
-  s.shadowees[0].max_speed = 0.6;
-  s.shadowers[0].kinematics = core::Kinematics::kUnicycle;
-  s.shadowers[0].safety_radius = 0.2;
-  s.shadowers[0].max_speed = 0.5;
-  return s;
-}
-
 /// A team of three shadowers on two shadowees: unicycles and holonomic robots mixed, some with
 /// limits, one unicycle with a given heading and none without.
 Scenario MixedTeam() {
@@ -266,7 +249,7 @@ std::vector<double> LargestGauges(const Scenario& scenario_in, double t_max) {
 }
 
 TEST(LockstepAgentTest, UnicyclesWithBindingLimitsEqualCentralRk4ToTheBit) {
-  const Scenario s = UnicyclePaperScenario2();
+  const Scenario s = testing::UnicyclePaperScenario2();
   const std::vector<double> gauges = LargestGauges(s, 20.0);
   for (std::size_t i = 0; i < gauges.size(); ++i) {
     std::printf("robot %zu: largest gauge %.17g\n", i, gauges[i]);
@@ -308,7 +291,7 @@ TEST(LockstepAgentTest, DeployScenariosWithUnicyclesEqualCentralRk4ToTheBit) {
 }
 
 TEST(LockstepAgentTest, UnicycleSamplesCarryTheHeadingOfTheirStagePoint) {
-  Scenario s = UnicyclePaperScenario2();
+  Scenario s = testing::UnicyclePaperScenario2();
   // Not the default heading, which faces the first input and so starts with ψ̇ = 0.
   s.shadowees[0].unicycle.heading = 0.3;
   const core::LyapunovFunction L(s);
@@ -509,7 +492,7 @@ TEST(LockstepAgentRestart, ShadoweeResumesFromAnOlderCommittedState) {
 
 // A unicycle resumes with the heading of its resume point.
 TEST(LockstepAgentRestart, UnicycleShadowerResumesWithItsHeading) {
-  ExpectRestartIsInvisible(UnicyclePaperScenario2(), /*victim=*/1, 901, 40);
+  ExpectRestartIsInvisible(testing::UnicyclePaperScenario2(), /*victim=*/1, 901, 40);
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 
 #include "common/core/measures.h"
 #include "common/core/speed_limits.h"
+#include "tests/support/mixed_teams.h"
 #include "tests/support/paper_scenarios.h"
 
 namespace mocam::runtime {
@@ -88,26 +89,8 @@ TEST(RealtimeAgentTest, PaperScenario2ConvergesOnTheCcl) {
   EXPECT_LT(m.max_ccl_deviation, 0.05) << m.max_ccl_deviation;
 }
 
-// Differential drives with limits that bind (docs/MATH.md E, F): paper scenario 2 with both
-// robots unicycles, and the hunter's forward speed limit below what the prey's motion alone
-// would ask of it. In real time, each agent on its peers' one-period-old states.
-core::Scenario UnicyclePaperScenario2() {
-  core::Scenario s = testing::PaperScenario2();
-  for (auto* body : {&s.shadowees[0].unicycle, &s.shadowers[0].unicycle}) {
-    body->look_ahead = 0.2;
-    body->max_turn_rate = 1.5;
-  }
-  s.shadowees[0].kinematics = core::Kinematics::kUnicycle;
-  s.shadowees[0].safety_radius = 0.2;
-  s.shadowees[0].max_speed = 0.6;
-  s.shadowers[0].kinematics = core::Kinematics::kUnicycle;
-  s.shadowers[0].safety_radius = 0.2;
-  s.shadowers[0].max_speed = 0.5;
-  return s;
-}
-
 TEST(RealtimeAgentTest, UnicyclesConvergeWithEveryCommandWithinTheirLimits) {
-  const core::Scenario s = UnicyclePaperScenario2();
+  const core::Scenario s = testing::UnicyclePaperScenario2();
   Team team(s);
   core::RunMonitor monitor(team.L, /*L_tolerance=*/1e-3);
   const double dt = 0.02;
