@@ -79,6 +79,14 @@ mocam_integration_test(lockstep_unicycles_binding_limits
 mocam_integration_test(realtime_unicycles_binding_limits
   ARGS ${T}/unicycles-binding-limits.yaml realtime --time-scale 5 --rate 50
   ENV EXPECT_L_MONOTONE=1 EXPECT_LIMITS_HELD=1 REFUSED_DRIVER=hunter)
+# The deploy scenarios with unicycles: the same checks over whole runs.
+foreach(name paper-scenario-2-unicycle-hunter mixed-team-speed-limits)
+  string(REPLACE "-" "_" test_name ${name})
+  mocam_integration_test(lockstep_${test_name} ARGS ${S}/${name}.yaml lockstep
+    ENV EXPECT_EQUAL_TO_SIMULATE=1 TRACE_TOLERANCE=0 EXPECT_LIMITS_HELD=1)
+  mocam_integration_test(realtime_${test_name}
+    ARGS ${S}/${name}.yaml realtime --time-scale 10 --rate 50 ENV EXPECT_LIMITS_HELD=1)
+endforeach()
 
 # Faults (docs/RELIABILITY.md); figures go to build/reliability/*.tsv.
 set(MOCAM_RELIABILITY_DIR ${CMAKE_BINARY_DIR}/reliability)
