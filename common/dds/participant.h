@@ -62,6 +62,8 @@ class Participant : public std::enable_shared_from_this<Participant> {
   const std::string& name() const { return options_.name; }
   int domain_id() const { return options_.domain_id; }
   Profile profile() const { return options_.profile; }
+  /// Whether its state endpoints may use data-sharing (ResolvedParticipantOptions).
+  bool data_sharing() const { return options_.data_sharing; }
   /// This participant's GUID prefix.
   const GuidPrefix& prefix() const { return prefix_; }
 

@@ -283,6 +283,23 @@ ResolvedParticipantOptions ResolveParticipantOptions(const ParticipantOptions& o
     }
     r.drop_percent = *p;
   }
+  // Data-sharing of the state topics. Off under message loss: data-sharing delivers past every
+  // transport, the lossy one included, so the loss would not reach the samples.
+  std::optional<std::string> sharing_option;
+  if (options.data_sharing) sharing_option = *options.data_sharing ? "auto" : "off";
+  if (auto s = FirstSet(sharing_option, "data_sharing", env, {"MOCAM_DDS_DATA_SHARING"})) {
+    if (s->value != "auto" && s->value != "off") {
+      throw DdsConfigError(s->origin + "=" + Quote(s->value) +
+                           ": data-sharing must be auto (same-host state endpoints share the "
+                           "writer's history) or off");
+    }
+    r.data_sharing = s->value == "auto";
+    if (r.data_sharing && r.drop_percent) {
+      throw DdsConfigError(s->origin +
+                           "=auto: data-sharing bypasses the message loss of "
+                           "MOCAM_DDS_DROP_PERCENT; unset one of them");
+    }
+  }
 
   if (r.profile == Profile::kLan && r.interface.empty()) {
     throw DdsConfigError(

@@ -26,6 +26,9 @@
 /// |                         | uses only Fast DDS's test UDPv4 transport on         | normal  |
 /// |                         | 127.0.0.1 (no shared memory), which drops this       | local)  |
 /// |                         | percentage of the RTPS messages it sends             |         |
+/// | MOCAM_DDS_DATA_SHARING  | `auto` or `off`: data-sharing delivery of the state  | off     |
+/// |                         | topics between endpoints of one host (qos.h); `auto` |         |
+/// |                         | is refused with MOCAM_DDS_DROP_PERCENT               |         |
 ///
 /// A bad value is a DdsConfigError naming the variable (or option), the value and the rule.
 
@@ -88,7 +91,15 @@ struct ParticipantOptions {
   /// transport on 127.0.0.1 (no shared memory, which would bypass the loss). Unset: taken from
   /// MOCAM_DDS_DROP_PERCENT; unset there too, the normal transports of the profile.
   std::optional<int> drop_percent;
+  /// Data-sharing delivery of the state topics (RobotStateQos) between endpoints of one host:
+  /// true = Fast DDS AUTO, false = off. Unset: MOCAM_DDS_DATA_SHARING (`auto`, `off`), else
+  /// kDefaultDataSharing.
+  std::optional<bool> data_sharing;
 };
+
+/// Data-sharing of the state topics when neither the option nor MOCAM_DDS_DATA_SHARING sets it
+/// (docs/PERFORMANCE.md, "The cost of one delivery", has the measurement behind it).
+inline constexpr bool kDefaultDataSharing = false;
 
 /// Options after applying the environment and defaults; every field is set and checked.
 struct ResolvedParticipantOptions {
@@ -104,6 +115,8 @@ struct ResolvedParticipantOptions {
   /// `local` only: the message loss to inject (ParticipantOptions::drop_percent), validated to
   /// 0..kMaxDropPercent; nullopt = no fault injection, the profile's transports as they are.
   std::optional<int> drop_percent;
+  /// Whether state endpoints of this participant may use data-sharing (ParticipantOptions).
+  bool data_sharing = kDefaultDataSharing;
 };
 
 /// Largest message loss MOCAM_DDS_DROP_PERCENT accepts: at 100 % nothing would arrive, and

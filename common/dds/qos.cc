@@ -98,9 +98,8 @@ TopicQos RobotStateQos(const StateQosOptions& options) {
     //    full, whoever sent the new one: a flood of bad samples on a robot's topic would push
     //    the genuine ones out before the filter sees them. A full keep-all reader refuses the
     //    sample instead, does not acknowledge it, and the writer sends it again.
-    //  * One instance: the robot's own. A sample of another key is refused by the cache (the
-    //    bound is shared by all instances, so a flood of other keys could otherwise hold the
-    //    genuine samples back).
+    //  * The type has no key (one topic per robot): a sample naming another robot goes into
+    //    the same bounded cache and is taken and refused by the admission filter (wrong topic).
     //  * The recorder reports its progress and agents stay within runtime::RecorderWindow of
     //    it, so no writer drops a sample the recorder has not received (docs/DDS.md).
     q.writer.history().depth = kLockstepStateDepth;
@@ -113,16 +112,21 @@ TopicQos RobotStateQos(const StateQosOptions& options) {
       r->allocated_samples = 64;
     }
   } else {
-    // Real time: one instance (this robot) per topic and a few more, so that a misaddressed
-    // sample reaches the filter and is counted rather than dropped silently by the cache.
-    constexpr std::int32_t kInstances = 4;
+    // Real time: the keyless topic is one instance; a misaddressed sample shares its history
+    // and reaches the filter, which counts it.
     for (fdds::ResourceLimitsQosPolicy* r :
          {&q.writer.resource_limits(), &q.reader.resource_limits()}) {
-      r->max_instances = kInstances;
+      r->max_instances = 1;
       r->max_samples_per_instance = options.depth;
-      r->max_samples = kInstances * options.depth;
+      r->max_samples = options.depth;
     }
   }
+  // The one keyless, bounded type of the high-rate topics: data-sharing is allowed here (AUTO:
+  // used between same-host endpoints that both allow it). A participant created without
+  // data-sharing (ResolvedParticipantOptions::data_sharing, the default) turns it off in
+  // dds::Writer and dds::Reader.
+  q.writer.data_sharing().automatic();
+  q.reader.data_sharing().automatic();
   return q;
 }
 
@@ -166,6 +170,16 @@ void RealtimeStateRepair(TopicQos* q, std::chrono::nanoseconds control_period) {
   q->writer.reliable_writer_qos().times.heartbeatPeriod = ToDuration(period);
   q->writer.reliable_writer_qos().times.nackResponseDelay = ToDuration({});
   q->reader.reliable_reader_qos().times.heartbeatResponseDelay = ToDuration({});
+}
+
+fdds::DataWriterQos LimitDataSharing(fdds::DataWriterQos qos, bool allowed) {
+  if (!allowed) qos.data_sharing().off();
+  return qos;
+}
+
+fdds::DataReaderQos LimitDataSharing(fdds::DataReaderQos qos, bool allowed) {
+  if (!allowed) qos.data_sharing().off();
+  return qos;
 }
 
 TopicQos RunControlQos() { return ReliableTransientLocal(8); }

@@ -18,8 +18,10 @@
 /// The state topic has deadline = RunSettings::stale_timeout on both sides; in lock-step its
 /// writers keep the last 1024 samples and its readers keep all (StateQosForRun). Every reliable
 /// writer heartbeats every 100 ms while samples are unacknowledged (Fast DDS default: 3 s),
-/// which bounds the repair of a lost sample; state writers every 10 ms. Data sharing is off (it
-/// skips keyed types anyway, and it puts more files in /dev/shm).
+/// which bounds the repair of a lost sample; lock-step state writers every 10 ms, real-time ones
+/// every 2 control periods. Data-sharing is off on every topic but the state topics (RobotState
+/// is keyless and bounded, as Fast DDS requires), and there only where the participant allows it
+/// (LimitDataSharing; off by default, docs/DDS.md).
 
 #include <chrono>
 #include <cstdint>
@@ -128,6 +130,14 @@ void LockstepStateRepair(TopicQos* q);
 /// A lost sample gets depth / kRealtimeHeartbeatPeriods chances of repair (16 for keep last 32)
 /// before the writer's history lets it go.
 void RealtimeStateRepair(TopicQos* q, std::chrono::nanoseconds control_period);
+
+/// `qos` as a participant creates it: data-sharing turned off unless the participant allows it
+/// (`allowed`: Participant::data_sharing, MOCAM_DDS_DATA_SHARING). dds::Writer and dds::Reader
+/// apply it to every endpoint.
+eprosima::fastdds::dds::DataWriterQos LimitDataSharing(eprosima::fastdds::dds::DataWriterQos qos,
+                                                       bool allowed);
+eprosima::fastdds::dds::DataReaderQos LimitDataSharing(eprosima::fastdds::dds::DataReaderQos qos,
+                                                       bool allowed);
 
 /// Name of a QoS policy id (IncompatibleQosStatus::last_policy_id), e.g. "DEADLINE".
 const char* QosPolicyName(std::uint32_t policy_id);

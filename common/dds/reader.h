@@ -102,7 +102,8 @@ class Reader {
         callbacks_(std::move(callbacks)) {
     eprosima::fastdds::dds::Topic* t = participant_->GetTopic(topic_, MakeTypeSupport<Msg>());
     reader_ = participant_->subscriber()->create_datareader(
-        t, qos, &listener_, eprosima::fastdds::dds::StatusMask::all());
+        t, LimitDataSharing(qos, participant_->data_sharing()), &listener_,
+        eprosima::fastdds::dds::StatusMask::all());
     if (reader_ == nullptr) {
       throw DdsConfigError("could not create a reader on '" + topic_ + "' (inconsistent QoS?)");
     }

@@ -51,7 +51,8 @@ class Writer {
         callbacks_(std::move(callbacks)) {
     eprosima::fastdds::dds::Topic* t = participant_->GetTopic(topic_, MakeTypeSupport<Msg>());
     writer_ = participant_->publisher()->create_datawriter(
-        t, qos, &listener_, eprosima::fastdds::dds::StatusMask::all());
+        t, LimitDataSharing(qos, participant_->data_sharing()), &listener_,
+        eprosima::fastdds::dds::StatusMask::all());
     if (writer_ == nullptr) {
       throw DdsConfigError("could not create a writer on '" + topic_ + "' (inconsistent QoS?)");
     }

@@ -15,24 +15,26 @@ namespace {
 
 using eprosima::fastrtps::rtps::InstanceHandle_t;
 
-msg::RobotState StateOf(const std::string& robot_id) {
-  msg::RobotState s;
-  s.robot_id(robot_id);
-  s.sequence_number(7);
+// ProcessStatus is keyed by process name (RobotState has no key).
+msg::ProcessStatus StatusOf(const std::string& process_name) {
+  msg::ProcessStatus s;
+  s.process_name(process_name);
+  s.run_id(7);
   return s;
 }
 
-InstanceHandle_t KeyOf(eprosima::fastdds::dds::TopicDataType& type, msg::RobotState& s) {
+InstanceHandle_t KeyOf(eprosima::fastdds::dds::TopicDataType& type, msg::ProcessStatus& s) {
   InstanceHandle_t h;
   EXPECT_TRUE(type.getKey(&s, &h, false));
   return h;
 }
 
 TEST(KeySafeTypeTest, GivesTheGeneratedTypesHandles) {
-  msg::RobotStatePubSubType generated;
-  KeySafeType<msg::RobotStatePubSubType> safe;
-  for (const char* id : {"prey", "hunter", "shadowee_1", "a-robot-id-longer-than-sixteen-bytes"}) {
-    msg::RobotState s = StateOf(id);
+  msg::ProcessStatusPubSubType generated;
+  KeySafeType<msg::ProcessStatusPubSubType> safe;
+  for (const char* id : {"mocam/agent/prey", "mocam/agent/hunter", "mocam/recorder",
+                         "mocam/agent/a-robot-id-longer-than-sixteen-bytes"}) {
+    msg::ProcessStatus s = StatusOf(id);
     EXPECT_EQ(KeyOf(safe, s), KeyOf(generated, s)) << id;
   }
   EXPECT_STREQ(safe.getName(), generated.getName());  // the same type on the wire
@@ -43,12 +45,13 @@ TEST(KeySafeTypeTest, GivesTheGeneratedTypesHandles) {
 // fails (handles of one robot computed with another's bytes: checked when KeySafeType was
 // written). Each thread computes its own robot's key on the one shared object.
 TEST(KeySafeTypeTest, ConcurrentKeysAreEachThreadsOwn) {
-  KeySafeType<msg::RobotStatePubSubType> shared;
-  const std::array<std::string, 4> ids = {"prey", "hunter", "shadowee_2", "shadower_3"};
+  KeySafeType<msg::ProcessStatusPubSubType> shared;
+  const std::array<std::string, 4> ids = {"mocam/agent/prey", "mocam/agent/hunter",
+                                          "mocam/coordinator", "mocam/recorder"};
   std::array<InstanceHandle_t, 4> expected;
   for (std::size_t i = 0; i < ids.size(); ++i) {
-    msg::RobotState s = StateOf(ids[i]);
-    msg::RobotStatePubSubType alone;
+    msg::ProcessStatus s = StatusOf(ids[i]);
+    msg::ProcessStatusPubSubType alone;
     expected[i] = KeyOf(alone, s);
   }
   std::atomic<int> wrong{0};
@@ -56,7 +59,7 @@ TEST(KeySafeTypeTest, ConcurrentKeysAreEachThreadsOwn) {
   std::vector<std::thread> threads;
   for (std::size_t i = 0; i < ids.size(); ++i) {
     threads.emplace_back([&, i] {
-      msg::RobotState s = StateOf(ids[i]);
+      msg::ProcessStatus s = StatusOf(ids[i]);
       while (!go.load()) std::this_thread::yield();
       for (int k = 0; k < 200000; ++k) {
         InstanceHandle_t h;
@@ -68,6 +71,13 @@ TEST(KeySafeTypeTest, ConcurrentKeysAreEachThreadsOwn) {
   go.store(true);
   for (auto& t : threads) t.join();
   EXPECT_EQ(wrong.load(), 0);
+}
+
+// RobotState has no key and a bounded size: what Fast DDS 2.x requires for data-sharing.
+TEST(KeySafeTypeTest, RobotStateIsKeylessAndBounded) {
+  msg::RobotStatePubSubType state;
+  EXPECT_FALSE(state.m_isGetKeyDefined);
+  EXPECT_TRUE(state.is_bounded());
 }
 
 }  // namespace

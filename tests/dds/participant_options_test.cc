@@ -169,6 +169,37 @@ TEST_F(ParticipantOptionsTest, DropPercentIsStrictlyValidated) {
   EXPECT_NE(ErrorOf(o).find("option drop_percent='-3'"), std::string::npos) << ErrorOf(o);
 }
 
+TEST_F(ParticipantOptionsTest, DataSharingIsOffUnlessAsked) {
+  EXPECT_EQ(RunResolve({}).data_sharing, kDefaultDataSharing);
+  EXPECT_FALSE(kDefaultDataSharing);
+  env_["MOCAM_DDS_DATA_SHARING"] = "";  // empty counts as unset
+  EXPECT_FALSE(RunResolve({}).data_sharing);
+  env_["MOCAM_DDS_DATA_SHARING"] = "auto";
+  EXPECT_TRUE(RunResolve({}).data_sharing);
+  ParticipantOptions o;
+  o.data_sharing = false;  // the option wins
+  EXPECT_FALSE(RunResolve(o).data_sharing);
+  env_["MOCAM_DDS_DATA_SHARING"] = "off";
+  EXPECT_FALSE(RunResolve({}).data_sharing);
+  o.data_sharing = true;
+  EXPECT_TRUE(RunResolve(o).data_sharing);
+}
+
+TEST_F(ParticipantOptionsTest, DataSharingIsValidatedAndRefusedUnderMessageLoss) {
+  for (const char* bad : {"on", "AUTO", "1", "true", " auto"}) {
+    env_["MOCAM_DDS_DATA_SHARING"] = bad;
+    const std::string e = ErrorOf({});
+    EXPECT_NE(e.find(std::string("MOCAM_DDS_DATA_SHARING='") + bad + "'"), std::string::npos) << e;
+    EXPECT_NE(e.find("auto"), std::string::npos) << e;
+  }
+  env_["MOCAM_DDS_DATA_SHARING"] = "auto";
+  env_["MOCAM_DDS_DROP_PERCENT"] = "10";
+  const std::string e = ErrorOf({});
+  EXPECT_NE(e.find("bypasses the message loss"), std::string::npos) << e;
+  env_["MOCAM_DDS_DATA_SHARING"] = "off";  // no data-sharing under loss: accepted
+  EXPECT_FALSE(RunResolve({}).data_sharing);
+}
+
 TEST_F(ParticipantOptionsTest, DropPercentIsRefusedOutsideTheLocalProfile) {
   env_["MOCAM_DDS_DROP_PERCENT"] = "10";
   env_["MOCAM_DDS_INTERFACE"] = "eth1";

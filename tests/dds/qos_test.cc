@@ -36,14 +36,14 @@ TEST(StateQos, LockstepKeepsEverySampleOfOneInstance) {
             fdds::RELIABLE_RELIABILITY_QOS);
 }
 
-TEST(StateQos, RealtimeKeepsTheLatestOfAFewInstances) {
+TEST(StateQos, RealtimeKeepsTheLatestSamples) {
   const TopicQos q = StateQosForRun(SettingsOf(RunMode::kRealtime));
   EXPECT_EQ(q.writer.history().kind, fdds::KEEP_LAST_HISTORY_QOS);
   EXPECT_EQ(q.reader.history().kind, fdds::KEEP_LAST_HISTORY_QOS);
   EXPECT_EQ(q.writer.history().depth, 32);
   for (const auto* r : {&q.writer.resource_limits(), &q.reader.resource_limits()}) {
-    EXPECT_EQ(r->max_instances, 4);
-    EXPECT_EQ(r->max_samples, 4 * 32);
+    EXPECT_EQ(r->max_instances, 1);  // the type has no key
+    EXPECT_EQ(r->max_samples, 32);
   }
   EXPECT_EQ(q.reader.reliability().kind, fdds::RELIABLE_RELIABILITY_QOS);
   const TopicQos control = StateQosForRun(SettingsOf(RunMode::kRealtime), StateReaderUse::kControl);
@@ -97,6 +97,31 @@ TEST(StatusQos, OnlyTheRecordersWriterIsWatched) {
        {ProcessRole::kCoordinator, ProcessRole::kAgent, ProcessRole::kLauncher}) {
     EXPECT_EQ(StatusQos(role).writer.liveliness().lease_duration,
               eprosima::fastrtps::c_TimeInfinite);
+  }
+}
+
+// Data-sharing: allowed on the state topics in both modes and for every reader, off on the
+// others; LimitDataSharing turns it off for a participant that does not allow it.
+TEST(StateQos, DataSharingIsAllowedOnStateTopicsOnly) {
+  for (const RunMode mode : {RunMode::kLockstep, RunMode::kRealtime}) {
+    for (const StateReaderUse use : {StateReaderUse::kWatch, StateReaderUse::kControl}) {
+      const TopicQos q = StateQosForRun(SettingsOf(mode), use);
+      EXPECT_EQ(q.writer.data_sharing().kind(), fdds::AUTO);
+      EXPECT_EQ(q.reader.data_sharing().kind(), fdds::AUTO);
+      EXPECT_EQ(LimitDataSharing(q.writer, false).data_sharing().kind(), fdds::OFF);
+      EXPECT_EQ(LimitDataSharing(q.reader, false).data_sharing().kind(), fdds::OFF);
+      EXPECT_EQ(LimitDataSharing(q.writer, true).data_sharing().kind(), fdds::AUTO);
+      EXPECT_EQ(LimitDataSharing(q.reader, true).data_sharing().kind(), fdds::AUTO);
+      // Fast DDS shares only a preallocated history.
+      EXPECT_NE(q.writer.endpoint().history_memory_policy,
+                eprosima::fastrtps::rtps::DYNAMIC_RESERVE_MEMORY_MODE);
+    }
+  }
+  for (const TopicQos& q : {ScenarioQos(), RunControlQos(), ResumeQos(), ProcessStatusQos(),
+                            CmdVelQos(), MeasuredPoseQos()}) {
+    EXPECT_EQ(q.writer.data_sharing().kind(), fdds::OFF);
+    EXPECT_EQ(q.reader.data_sharing().kind(), fdds::OFF);
+    EXPECT_EQ(LimitDataSharing(q.writer, true).data_sharing().kind(), fdds::OFF);
   }
 }
 

@@ -12,9 +12,8 @@
 //  - unknown_robot: it also publishes `ghost` on ghost's own topic (rt/mocam/robot/ghost/state),
 //    but no process reads that topic (agents read their peers' topics, the coordinator and the
 //    recorder the scenario's robots'), so the sample reaches no filter ("readers matched" 0). On
-//    the target's topic the same sample is counted wrong_topic (the check before unknown_robot)
-//    in real time; in lock-step the readers keep one instance (dds::StateQosForRun), so their cache
-//    drops it before any filter.
+//    the target's topic the same sample is counted wrong_topic (the check before unknown_robot):
+//    the state type has no key, so it shares the readers' cache with the target's samples.
 //  - out_of_order: order is checked within the bound source only, a writer GUID and an
 //    incarnation. The backwards sample carries the genuine agent's participant name and
 //    incarnation, but comes from the rogue's own DataWriter (a separate process cannot publish
@@ -127,8 +126,8 @@ int RogueMain(int argc, char** argv) {
   dds::Writer<msg::RobotState> from_twin(as_twin, topic, qos.writer);
   const std::string ghost_topic = dds::RobotStateTopic("ghost");
   dds::Writer<msg::RobotState> to_ghost(as_other, ghost_topic, qos.writer);
-  // The ghost sample on the target's topic has a writer of its own: its one instance (ghost)
-  // then never competes with the target's in a writer's resource limits.
+  // The ghost sample on the target's topic has a writer of its own, so that the writers of the
+  // other kinds keep their histories to themselves.
   dds::Writer<msg::RobotState> ghost_on_target(as_other, topic, qos.writer);
 
   dds::RobotStateSample base;

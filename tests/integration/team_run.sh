@@ -69,10 +69,8 @@ if [[ -n ${ROGUE_TARGET:-} ]]; then
   declare -A cause_of=([non_finite]=non_finite [wrong_run]=wrong_run [wrong_role]=wrong_role
     [wrong_sender]=wrong_sender [foreign_incarnation]=foreign_incarnation
     [wrong_topic]=wrong_topic [backwards]=foreign_incarnation)
-  # Lock-step state readers keep one instance (the topic's robot): the ghost sample on the
-  # target's topic is dropped by their cache before any filter sees it. Real-time readers keep 4
-  # and count it wrong_topic.
-  [[ $mode == lockstep ]] && unset 'cause_of[wrong_topic]'
+  # The state type has no key: the ghost sample on the target's topic shares the readers' cache
+  # with the target's samples, and every receiver counts it wrong_topic, in both modes.
   receivers=(coordinator recorder)
   for id in $(robot_ids "$scenario"); do
     grep -q "state topic of $ROGUE_TARGET" "$WORK/agent_$id.log" && receivers+=("agent_$id")
