@@ -10,7 +10,10 @@
 //   dds_bench exchange    the bare lock-step exchange of a scenario's robots: what Fast DDS
 //                         alone achieves with the samples, readers and QoS of a lock-step run
 //                         (throughput also runs it after each run);
-//   dds_bench cpu         mocam's own per-sample code at robot B, on one thread, without DDS.
+//   dds_bench cpu         mocam's own per-sample code at robot B, on one thread, without DDS;
+//   dds_bench delivery    CPU per delivered sample of bare Fast DDS, one writer to several
+//                         reader processes of this host: the shared-memory transport against
+//                         data-sharing, alternating in one invocation.
 //
 // Paths of the latency benchmark: bare (B echoes in the listener), mocam (below), handoff
 // (bare, but B echoes from its own thread: the hand-off alone) and inbox (mocam's code, but B
@@ -170,8 +173,16 @@ dds::RunSettings RunFor(const std::string& qos) {
 }
 
 // The state QoS the services use for a run of this mode (lock-step: keep last 1024; real
-// time: keep last 32; both reliable, transient local, liveliness 500 ms, deadline).
-dds::TopicQos StateQos(const std::string& qos) { return dds::StateQosForRun(RunFor(qos)); }
+// time: keep last 32; both reliable, transient local, liveliness 500 ms, deadline), with
+// data-sharing as a participant with `data_sharing` would use it (dds::LimitDataSharing; bare
+// participants are not dds::Participant, so the bench applies it).
+dds::TopicQos StateQos(const std::string& qos, bool data_sharing = false,
+                       dds::StateReaderUse use = dds::StateReaderUse::kWatch) {
+  dds::TopicQos q = dds::StateQosForRun(RunFor(qos), use);
+  q.writer = dds::LimitDataSharing(q.writer, data_sharing);
+  q.reader = dds::LimitDataSharing(q.reader, data_sharing);
+  return q;
+}
 
 // The participant QoS of the bare baseline: the transports and discovery of mocam's `local`
 // profile built by hand (UDPv4 whitelisted to 127.0.0.1 [+ shared memory], builtin transports
@@ -1190,6 +1201,7 @@ struct ExchangeChildOptions {
   std::string out;                  // result JSON; `out`.ready once matched
   std::string go;                   // starts once this file exists
   bool main_thread_writes = false;  // the main thread writes (woken per stage), not the listener
+  bool data_sharing = false;        // state and stage endpoints allow data-sharing (AUTO)
 };
 
 int RunExchangeChild(const ExchangeChildOptions& o) {
@@ -1226,7 +1238,7 @@ int RunExchangeChild(const ExchangeChildOptions& o) {
   // the main thread writes while Fast DDS's threads receive (dds::KeySafeType).
   fdds::TypeSupport type = dds::MakeTypeSupport<msg::RobotState>();
   type.register_type(p);
-  const dds::TopicQos qos = StateQos("lockstep");
+  const dds::TopicQos qos = StateQos("lockstep", o.data_sharing);
   std::map<std::string, fdds::Topic*> topics;
   const auto topic = [&](const std::string& name) {
     fdds::Topic*& t = topics[name];
@@ -1401,7 +1413,7 @@ struct ExchangeResult {
 
 // Runs the bare exchange of `scenario_file`'s robots for `steps` steps on `domain`.
 ExchangeResult RunExchange(Driver& d, const std::string& scenario_file, int steps, int domain,
-                           bool main_thread_writes = false) {
+                           bool main_thread_writes = false, bool data_sharing = false) {
   const core::Scenario scenario = core::LoadScenarioFile(scenario_file);
   const int robots = scenario.num_shadowees() + scenario.num_shadowers();
   ExchangeResult r;
@@ -1421,6 +1433,7 @@ ExchangeResult RunExchange(Driver& d, const std::string& scenario_file, int step
                                      "--out",      out(i),
                                      "--go",       go};
     if (main_thread_writes) args.push_back("--main-thread-writes");
+    if (data_sharing) args.push_back("--data-sharing");
     pids.push_back(d.Spawn(args));
   }
   const bool ready = WaitUntil(
@@ -1469,23 +1482,331 @@ ExchangeResult RunExchange(Driver& d, const std::string& scenario_file, int step
   return r;
 }
 
-// `dds_bench exchange`: the bare exchange alone.
+// `dds_bench exchange`: the bare exchange alone; with `sharing_rounds` > 0, that many rounds
+// of the exchange without and with data-sharing, taking turns (the order alternates by round),
+// and the ratio of their steps per second.
 int RunBareExchange(const std::string& scenario_file, int steps, int domain,
-                    bool main_thread_writes) {
+                    bool main_thread_writes, bool data_sharing, int sharing_rounds) {
   Driver d = MakeDriver(scenario_file);
   const std::uint64_t eth0 = ReadCounter("eth0", "tx_packets");
-  const ExchangeResult r = RunExchange(d, scenario_file, steps, domain, main_thread_writes);
+  const auto report = [&](const ExchangeResult& r, bool sharing) {
+    std::printf(
+        "bare exchange of %s (%d processes, data-sharing %s), %d steps in %.2f s: %.1f steps/s "
+        "(%.0f us per stage), %.2f cores\n",
+        scenario_file.c_str(), r.processes, sharing ? "auto" : "off", steps, r.seconds,
+        r.steps_per_s, 1e6 / (4 * r.steps_per_s), r.cpu_s / r.seconds);
+    std::fflush(stdout);
+  };
+  int status = 0;
+  if (sharing_rounds <= 0) {
+    const ExchangeResult r =
+        RunExchange(d, scenario_file, steps, domain, main_thread_writes, data_sharing);
+    if (r.ok) {
+      report(r, data_sharing);
+    } else {
+      std::printf("bare exchange: FAILED\n");
+      status = 1;
+    }
+  } else {
+    std::vector<double> ratios;
+    double sum[2] = {0, 0};
+    int n[2] = {0, 0};
+    for (int round = 0; round < sharing_rounds; ++round) {
+      double sps[2] = {0, 0};
+      for (int k = 0; k < 2; ++k) {
+        const bool sharing = (k + round) % 2 == 1;
+        const ExchangeResult r =
+            RunExchange(d, scenario_file, steps, domain, main_thread_writes, sharing);
+        if (!r.ok) {
+          std::printf("bare exchange (data-sharing %s): FAILED\n", sharing ? "auto" : "off");
+          status = 1;
+          continue;
+        }
+        report(r, sharing);
+        sps[sharing] = r.steps_per_s;
+        sum[sharing] += r.steps_per_s;
+        ++n[sharing];
+      }
+      if (sps[0] > 0 && sps[1] > 0) ratios.push_back(sps[1] / sps[0]);
+    }
+    std::sort(ratios.begin(), ratios.end());
+    std::printf(
+        "bare exchange, data-sharing auto / off: mean steps/s %.1f / %.1f; per-round ratios",
+        n[1] ? sum[1] / n[1] : 0.0, n[0] ? sum[0] / n[0] : 0.0);
+    for (double r : ratios) std::printf(" %.2f", r);
+    std::printf("\n");
+  }
+  std::printf("eth0 tx packets: %llu\n",
+              static_cast<unsigned long long>(ReadCounter("eth0", "tx_packets") - eth0));
   RemoveWorkdir(d);
-  if (!r.ok) {
-    std::printf("bare exchange: FAILED\n");
-    return 1;
+  return status;
+}
+
+// --- dds_bench delivery: CPU per delivered sample, shared-memory transport vs data-sharing ----
+//
+// One bare writer process publishes `samples` state samples at `rate` Hz to `readers` bare
+// reader processes of this host (the fan-out of a robot's state in a real-time run is 3: its
+// partner, the coordinator, the recorder); each sample is a wake-up of every reader, as in a
+// run. CPU per delivery = CPU time of the writer and of every reader (all threads, from matched
+// to the end) / samples taken by the readers. The same transports (shared memory + UDP on
+// 127.0.0.1) in both modes; `datasharing` only lets the state endpoints use data-sharing (AUTO),
+// so the data goes through the writer's shared history instead of the SHM transport, while
+// heartbeats, acknacks and discovery stay on the transports. The writer counts the
+// `fast_datasharing_*` segments in /dev/shm once matched: none without data-sharing, the
+// writer's pool and one notification per reader with it.
+
+struct DeliveryChildOptions {
+  std::string role;     // writer | reader
+  std::string sharing;  // shm | datasharing
+  std::string qos;      // lockstep | realtime-watch | realtime-control
+  int domain = 211;
+  int samples = 0;
+  int readers = 1;
+  double rate = 1000;
+  std::string out;
+};
+
+// The /dev/shm entries of Fast DDS's data-sharing (writer pools, reader notifications).
+int DataSharingSegments() {
+  int n = 0;
+  if (DIR* d = opendir("/dev/shm")) {
+    while (dirent* e = readdir(d)) {
+      if (std::strncmp(e->d_name, "fast_datasharing_", 17) == 0) ++n;
+    }
+    closedir(d);
+  }
+  return n;
+}
+
+int RunDeliveryChild(const DeliveryChildOptions& o) {
+  prctl(PR_SET_PDEATHSIG, SIGKILL);
+  const bool writer_role = o.role == "writer";
+  const fdds::DomainParticipantQos pqos =
+      BareParticipantQos(true, "mocam-bench/delivery/" + o.role);
+  const std::vector<std::string> violations = dds::ConfinementViolations(pqos);
+  if (!violations.empty()) {
+    for (const auto& v : violations) std::cerr << "bare participant not confined: " << v << "\n";
+    return 2;
+  }
+  const bool control = o.qos == "realtime-control";
+  const dds::TopicQos qos =
+      StateQos(o.qos == "lockstep" ? "lockstep" : "realtime", o.sharing == "datasharing",
+               control ? dds::StateReaderUse::kControl : dds::StateReaderUse::kWatch);
+  auto* factory = fdds::DomainParticipantFactory::get_instance();
+  fdds::DomainParticipant* p = factory->create_participant(static_cast<fdds::DomainId_t>(o.domain),
+                                                           pqos, nullptr, fdds::StatusMask::none());
+  if (p == nullptr) return 3;
+  fdds::TypeSupport type = dds::MakeTypeSupport<msg::RobotState>();
+  type.register_type(p);
+  fdds::Topic* topic =
+      p->create_topic(dds::RobotStateTopic("bench"), type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
+  json result;
+  int status = 0;
+  double cpu0 = 0;
+  if (writer_role) {
+    fdds::Publisher* pub = p->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
+    BareWriterListener wl;
+    fdds::DataWriter* writer =
+        pub->create_datawriter(topic, qos.writer, &wl, fdds::StatusMask::all());
+    if (writer == nullptr) return 3;
+    if (!WaitUntil([&] { return wl.matched.load() >= o.readers; }, std::chrono::seconds(60))) {
+      std::cerr << "delivery writer: " << wl.matched.load() << " of " << o.readers
+                << " readers matched within 60 s\n";
+      status = 3;
+    } else {
+      // The readers match the writer a moment after it matches them.
+      std::this_thread::sleep_for(std::chrono::milliseconds(500));
+      result["datasharing_segments"] = DataSharingSegments();
+      cpu0 = ProcessCpuSeconds();
+      msg::RobotState m;
+      m.robot_id("bench");
+      m.reason("");
+      const auto period =
+          std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / o.rate));
+      auto next = Clock::now();
+      for (int i = 1; i <= o.samples; ++i) {
+        m.sequence_number(static_cast<std::uint64_t>(i));
+        m.t(1e-3 * i);
+        m.stamp_unix_ns(NowNs());
+        writer->write(&m);
+        next += period;
+        std::this_thread::sleep_until(next);
+      }
+      writer->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(5, 0));
+      result["cpu_s"] = ProcessCpuSeconds() - cpu0;
+    }
+  } else {
+    fdds::Subscriber* sub = p->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
+    BareReaderListener rl;
+    std::atomic<int> taken{0};
+    std::atomic<std::uint64_t> last{0};
+    rl.on_sample = [&](msg::RobotState& m) {
+      ++taken;
+      last.store(m.sequence_number());
+    };
+    fdds::DataReader* reader =
+        sub->create_datareader(topic, qos.reader, &rl, fdds::StatusMask::all());
+    if (reader == nullptr) return 3;
+    if (!WaitUntil([&] { return rl.matched.load() > 0; }, std::chrono::seconds(60))) {
+      std::cerr << "delivery reader: not matched within 60 s\n";
+      status = 3;
+    } else {
+      cpu0 = ProcessCpuSeconds();
+      // Until the last sample, or a quiet second after the writer's run time (a best-effort
+      // reader may miss the last one).
+      const auto limit = Clock::now() + std::chrono::seconds(60) +
+                         std::chrono::duration_cast<Clock::duration>(
+                             std::chrono::duration<double>(o.samples / o.rate));
+      while (last.load() < static_cast<std::uint64_t>(o.samples) && Clock::now() < limit) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+      }
+      result["cpu_s"] = ProcessCpuSeconds() - cpu0;
+      result["taken"] = taken.load();
+    }
+  }
+  result["bad_sockets"] = NonLoopbackSockets();
+  p->delete_contained_entities();
+  factory->delete_participant(p);
+  std::ofstream(o.out) << result.dump();
+  return status;
+}
+
+struct DeliveryOptions {
+  int samples = 5000;
+  int readers = 3;
+  double rate = 1000;
+  int rounds = 3;
+  int domain = 211;
+  std::vector<std::string> qos{"realtime-watch", "realtime-control", "lockstep"};
+  std::string json_out;
+};
+
+int RunDelivery(const DeliveryOptions& o) {
+  Driver d = MakeDriver(std::string(MOCAM_SOURCE_DIR) + "/deploy/scenarios/paper-scenario-1.yaml");
+  const std::uint64_t eth0 = ReadCounter("eth0", "tx_packets");
+  struct Acc {
+    double cpu_s = 0;
+    std::uint64_t taken = 0;
+    std::map<int, double> round_us;  // CPU per delivery of each round
+    int failed = 0;
+    int segments_min = 1 << 30, segments_max = -1;
+  };
+  std::map<std::string, Acc> acc;  // qos/mode
+  const std::vector<std::string> modes{"shm", "datasharing"};
+  json out;
+  out["runs"] = json::array();
+  for (int round = 0; round < o.rounds; ++round) {
+    for (const std::string& q : o.qos) {
+      for (std::size_t k = 0; k < modes.size(); ++k) {
+        const std::string& mode = modes[(k + core::Idx(round)) % modes.size()];
+        const auto args = [&](const std::string& role, const std::string& file) {
+          return std::vector<std::string>{d.self,      "delivery-child",
+                                          "--role",    role,
+                                          "--sharing", mode,
+                                          "--qos",     q,
+                                          "--domain",  std::to_string(o.domain),
+                                          "--samples", std::to_string(o.samples),
+                                          "--readers", std::to_string(o.readers),
+                                          "--rate",    std::to_string(o.rate),
+                                          "--out",     file};
+        };
+        std::vector<pid_t> pids;
+        std::vector<std::string> files;
+        for (int r = 0; r <= o.readers; ++r) {
+          files.push_back(d.workdir + "/delivery." + std::to_string(r) + ".json");
+          std::remove(files.back().c_str());
+          pids.push_back(d.Spawn(args(r == 0 ? "writer" : "reader", files.back())));
+        }
+        const std::vector<int> st =
+            d.WaitAll(pids, Clock::now() + std::chrono::seconds(150) +
+                                std::chrono::duration_cast<Clock::duration>(
+                                    std::chrono::duration<double>(o.samples / o.rate)));
+        d.CleanShmIfKilled();
+        Acc& a = acc[q + "/" + mode];
+        double cpu = 0;
+        std::uint64_t taken = 0;
+        int segments = -1;
+        bool ok = true;
+        for (std::size_t r = 0; r < files.size(); ++r) {
+          try {
+            json j;
+            std::ifstream(files[r]) >> j;
+            if (st[r] != 0)
+              std::cerr << "dds_bench: delivery process " << r << " exit " << st[r] << "\n";
+            if (st[r] != 0 || !j.contains("cpu_s") || !j["bad_sockets"].empty()) ok = false;
+            if (j.contains("cpu_s")) cpu += j["cpu_s"].get<double>();
+            if (j.contains("taken")) taken += j["taken"].get<std::uint64_t>();
+            if (j.contains("datasharing_segments")) segments = j["datasharing_segments"].get<int>();
+          } catch (const std::exception& e) {
+            std::cerr << "dds_bench: delivery process " << r << " (exit " << st[r]
+                      << "): bad output: " << e.what() << "\n";
+            ok = false;
+          }
+          std::remove(files[r].c_str());
+        }
+        const double us = taken ? 1e6 * cpu / static_cast<double>(taken) : 0.0;
+        std::printf(
+            "delivery: round %d %-16s %-11s %6llu deliveries, %.3f s CPU, %.1f us each; "
+            "data-sharing segments %d%s\n",
+            round + 1, q.c_str(), mode.c_str(), static_cast<unsigned long long>(taken), cpu, us,
+            segments, ok ? "" : " FAILED");
+        std::fflush(stdout);
+        out["runs"].push_back({{"round", round + 1},
+                               {"qos", q},
+                               {"mode", mode},
+                               {"cpu_s", cpu},
+                               {"deliveries", taken},
+                               {"us_per_delivery", us},
+                               {"datasharing_segments", segments},
+                               {"ok", ok}});
+        if (!ok || taken == 0) {
+          ++a.failed;
+          continue;
+        }
+        a.cpu_s += cpu;
+        a.taken += taken;
+        a.round_us[round] = us;
+        a.segments_min = std::min(a.segments_min, segments);
+        a.segments_max = std::max(a.segments_max, segments);
+      }
+    }
   }
   std::printf(
-      "bare exchange of %s (%d processes), %d steps in %.2f s: %.1f steps/s (%.0f us per "
-      "stage), %.2f cores; eth0 tx packets %llu\n",
-      scenario_file.c_str(), r.processes, steps, r.seconds, r.steps_per_s,
-      1e6 / (4 * r.steps_per_s), r.cpu_s / r.seconds,
-      static_cast<unsigned long long>(ReadCounter("eth0", "tx_packets") - eth0));
+      "\nCPU per delivery (writer + %d readers, all threads, / samples taken), %d samples at "
+      "%g Hz per run, %d rounds, modes alternating:\n",
+      o.readers, o.samples, o.rate, o.rounds);
+  std::printf("%-16s %10s %12s %28s  %s\n", "qos", "shm us", "sharing us", "sharing/shm by round",
+              "segments shm, sharing");
+  out["summary"] = json::array();
+  for (const std::string& q : o.qos) {
+    const Acc& b = acc[q + "/shm"];
+    const Acc& s = acc[q + "/datasharing"];
+    const double ub = b.taken ? 1e6 * b.cpu_s / static_cast<double>(b.taken) : 0.0;
+    const double us = s.taken ? 1e6 * s.cpu_s / static_cast<double>(s.taken) : 0.0;
+    std::vector<double> ratios;
+    for (const auto& [round, v] : s.round_us) {
+      const auto it = b.round_us.find(round);
+      if (it != b.round_us.end() && it->second > 0) ratios.push_back(v / it->second);
+    }
+    std::sort(ratios.begin(), ratios.end());
+    std::string rs;
+    for (double r : ratios) rs += Fixed(r, 2) + " ";
+    std::printf("%-16s %10.1f %12.1f %28s  %d..%d, %d..%d%s\n", q.c_str(), ub, us, rs.c_str(),
+                b.segments_min, b.segments_max, s.segments_min, s.segments_max,
+                b.failed + s.failed ? " (failed runs)" : "");
+    out["summary"].push_back({{"qos", q},
+                              {"shm_us_per_delivery", ub},
+                              {"datasharing_us_per_delivery", us},
+                              {"ratio", ub > 0 ? us / ub : 0.0},
+                              {"ratios_by_round", ratios},
+                              {"failed_runs", b.failed + s.failed}});
+  }
+  const std::uint64_t eth0_delta = ReadCounter("eth0", "tx_packets") - eth0;
+  std::printf("eth0 tx packets during the benchmark: %llu\n",
+              static_cast<unsigned long long>(eth0_delta));
+  out["eth0_tx_packets"] = eth0_delta;
+  if (!o.json_out.empty()) std::ofstream(o.json_out) << out.dump(2);
+  RemoveWorkdir(d);
   return 0;
 }
 
@@ -1962,10 +2283,12 @@ int main(int argc, char** argv) {
   xc->add_option("--out", xchild.out)->required();
   xc->add_option("--go", xchild.go)->required();
   xc->add_flag("--main-thread-writes", xchild.main_thread_writes);
+  xc->add_flag("--data-sharing", xchild.data_sharing);
 
   std::string x_scenario = lat.scenario;
   int x_steps = 2000, x_domain = 213;
-  bool x_main_thread_writes = false;
+  bool x_main_thread_writes = false, x_data_sharing = false;
+  int x_sharing_rounds = 0;
   CLI::App* x = app.add_subcommand(
       "exchange", "bare Fast DDS lock-step exchange of a scenario's robots, steps/s");
   x->add_option("--scenario", x_scenario);
@@ -1974,6 +2297,40 @@ int main(int argc, char** argv) {
   x->add_flag("--main-thread-writes", x_main_thread_writes,
               "robots write from their main thread, woken per stage, instead of on the Fast DDS "
               "thread that completed the stage (a test of concurrent key computation)");
+  x->add_flag("--data-sharing", x_data_sharing,
+              "state and stage endpoints allow data-sharing (Fast DDS AUTO)");
+  x->add_option("--alternate-data-sharing", x_sharing_rounds,
+                "rounds of the exchange without and with data-sharing, taking turns; prints "
+                "the ratio of steps/s")
+      ->check(CLI::NonNegativeNumber);
+
+  DeliveryChildOptions dchild;
+  CLI::App* dc = app.add_subcommand("delivery-child", "internal: one process of `delivery`");
+  dc->add_option("--role", dchild.role)->required()->check(CLI::IsMember({"writer", "reader"}));
+  dc->add_option("--sharing", dchild.sharing)
+      ->required()
+      ->check(CLI::IsMember({"shm", "datasharing"}));
+  dc->add_option("--qos", dchild.qos)
+      ->required()
+      ->check(CLI::IsMember({"lockstep", "realtime-watch", "realtime-control"}));
+  dc->add_option("--domain", dchild.domain)->check(CLI::Range(200, 230));
+  dc->add_option("--samples", dchild.samples)->required()->check(CLI::PositiveNumber);
+  dc->add_option("--readers", dchild.readers)->check(CLI::Range(1, 64));
+  dc->add_option("--rate", dchild.rate)->check(CLI::Range(1.0, 100000.0));
+  dc->add_option("--out", dchild.out)->required();
+
+  DeliveryOptions del;
+  std::string del_qos = "realtime-watch,realtime-control,lockstep";
+  CLI::App* dv = app.add_subcommand(
+      "delivery", "CPU per delivered sample: shared-memory transport vs data-sharing");
+  dv->add_option("--samples", del.samples, "samples per run")->check(CLI::PositiveNumber);
+  dv->add_option("--readers", del.readers, "reader processes")->check(CLI::Range(1, 64));
+  dv->add_option("--rate", del.rate, "samples per second")->check(CLI::Range(1.0, 100000.0));
+  dv->add_option("--rounds", del.rounds, "rounds; the two modes alternate in each")
+      ->check(CLI::PositiveNumber);
+  dv->add_option("--domain", del.domain)->check(CLI::Range(200, 230));
+  dv->add_option("--qos", del_qos, "realtime-watch,realtime-control,lockstep");
+  dv->add_option("--json", del.json_out, "write the figures here");
 
   int cpu_iterations = 200000;
   std::string cpu_scenario = lat.scenario;
@@ -1991,7 +2348,22 @@ int main(int argc, char** argv) {
     }
     if (t->parsed()) return RunThroughput(thr);
     if (xc->parsed()) return RunExchangeChild(xchild);
-    if (x->parsed()) return RunBareExchange(x_scenario, x_steps, x_domain, x_main_thread_writes);
+    if (x->parsed()) {
+      return RunBareExchange(x_scenario, x_steps, x_domain, x_main_thread_writes, x_data_sharing,
+                             x_sharing_rounds);
+    }
+    if (dc->parsed()) return RunDeliveryChild(dchild);
+    if (dv->parsed()) {
+      del.qos = SplitComma(del_qos);
+      for (const std::string& q : del.qos) {
+        if (q != "lockstep" && q != "realtime-watch" && q != "realtime-control") {
+          std::cerr << "dds_bench delivery: unknown --qos '" << q
+                    << "' (lockstep, realtime-watch, realtime-control)\n";
+          return 2;
+        }
+      }
+      return RunDelivery(del);
+    }
     if (u->parsed()) return RunCpu(cpu_scenario, cpu_iterations);
   } catch (const std::exception& e) {
     std::cerr << "dds_bench: " << e.what() << "\n";

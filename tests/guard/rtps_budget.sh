@@ -3,8 +3,9 @@
 # derivation is in tests/guard/CMakeLists.txt). A 16-robot real-time team (`mocam run`, η = 0,
 # 20 Hz) runs in a network namespace of its own with only `lo`, every participant on UDP over
 # 127.0.0.1 alone (the `local` profile without its shared-memory transport, through
-# MOCAM_DDS_PROFILES_DIR, so that every message is on the wire; not MOCAM_DDS_DROP_PERCENT=0:
-# with Fast DDS's test transport 4 participants discovered each other, 6 and 18 did not);
+# MOCAM_DDS_PROFILES_DIR, and data-sharing off, so that every message is on the wire; not
+# MOCAM_DDS_DROP_PERCENT=0: with Fast DDS's test transport 4 participants discovered each
+# other, 6 and 18 did not);
 # rtps_count.py captures what is sent on `lo` and rtps_budget.py judges it. Counts, not times: a
 # slow or fast machine changes how many periods run, not how many messages each period costs.
 #
@@ -62,7 +63,8 @@ for _ in $(seq 100); do [[ -e $work/sniffer-ready ]] && break; sleep 0.05; done
 
 status=0
 env -u MOCAM_DDS_PROFILE -u MOCAM_DDS_PEERS -u ROS_DISCOVERY_SERVER -u MOCAM_DISCOVERY_SERVER \
-  -u MOCAM_DDS_INTERFACE -u MOCAM_DDS_DROP_PERCENT MOCAM_DDS_PROFILES_DIR="$work/profiles" \
+  -u MOCAM_DDS_INTERFACE -u MOCAM_DDS_DROP_PERCENT MOCAM_DDS_DATA_SHARING=off \
+  MOCAM_DDS_PROFILES_DIR="$work/profiles" \
   timeout 150 "$MOCAM" run "$scenario" --mode realtime --profile local \
   --domain "${MOCAM_DOMAIN_ID:-215}" --out "$work/run" >"$out/run.log" 2>&1 || status=$?
 kill -TERM "$sniffer"
