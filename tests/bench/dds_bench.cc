@@ -1552,8 +1552,9 @@ int RunBareExchange(const std::string& scenario_file, int steps, int domain,
 // 127.0.0.1) in both modes; `datasharing` only lets the state endpoints use data-sharing (AUTO),
 // so the data goes through the writer's shared history instead of the SHM transport, while
 // heartbeats, acknacks and discovery stay on the transports. The writer counts the
-// `fast_datasharing_*` segments in /dev/shm once matched: none without data-sharing, the
-// writer's pool and one notification per reader with it.
+// `fast_datasharing_*` segments in /dev/shm once matched, less those there before the run:
+// none without data-sharing, the writer's pool and one notification per reader with
+// it.
 
 struct DeliveryChildOptions {
   std::string role;     // writer | reader
@@ -1603,9 +1604,13 @@ int RunDeliveryChild(const DeliveryChildOptions& o) {
   json result;
   int status = 0;
   double cpu0 = 0;
+  // The listeners outlive the entities (deleted below): Fast DDS calls them until then.
+  BareWriterListener wl;
+  BareReaderListener rl;
+  std::atomic<int> taken{0};
+  std::atomic<std::uint64_t> last{0};
   if (writer_role) {
     fdds::Publisher* pub = p->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
-    BareWriterListener wl;
     fdds::DataWriter* writer =
         pub->create_datawriter(topic, qos.writer, &wl, fdds::StatusMask::all());
     if (writer == nullptr) return 3;
@@ -1637,9 +1642,6 @@ int RunDeliveryChild(const DeliveryChildOptions& o) {
     }
   } else {
     fdds::Subscriber* sub = p->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
-    BareReaderListener rl;
-    std::atomic<int> taken{0};
-    std::atomic<std::uint64_t> last{0};
     rl.on_sample = [&](msg::RobotState& m) {
       ++taken;
       last.store(m.sequence_number());
@@ -1710,6 +1712,8 @@ int RunDelivery(const DeliveryOptions& o) {
                                           "--rate",    std::to_string(o.rate),
                                           "--out",     file};
         };
+        // The writer's count is taken relative to this: a crashed process leaves its segments.
+        const int segments_before = DataSharingSegments();
         std::vector<pid_t> pids;
         std::vector<std::string> files;
         for (int r = 0; r <= o.readers; ++r) {
@@ -1736,7 +1740,9 @@ int RunDelivery(const DeliveryOptions& o) {
             if (st[r] != 0 || !j.contains("cpu_s") || !j["bad_sockets"].empty()) ok = false;
             if (j.contains("cpu_s")) cpu += j["cpu_s"].get<double>();
             if (j.contains("taken")) taken += j["taken"].get<std::uint64_t>();
-            if (j.contains("datasharing_segments")) segments = j["datasharing_segments"].get<int>();
+            if (j.contains("datasharing_segments")) {
+              segments = j["datasharing_segments"].get<int>() - segments_before;
+            }
           } catch (const std::exception& e) {
             std::cerr << "dds_bench: delivery process " << r << " (exit " << st[r]
                       << "): bad output: " << e.what() << "\n";
