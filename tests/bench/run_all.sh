@@ -13,6 +13,8 @@
 #   4. dds_bench throughput: `mocam run --mode lockstep` of paper scenario 1 (whole run) and of
 #      eight-robots-obstacles (t_max cut to MOCAM_BENCH_E8_TMAX scenario seconds), each between
 #      two bare round-trip measurements and followed by the bare lock-step exchange of its robots;
+#   4b. dds_bench delivery: CPU per delivered sample of bare Fast DDS, one writer to three reader
+#      processes, the shared-memory transport against data-sharing, alternating (about 2 minutes);
 #   5. scale: tests/bench/scale.sh, N robot processes in real time (scale_bench). By default the
 #      one row of the 100-robot target: discovery server (root; without root the local profile),
 #      N = 100, 20 Hz, η = 0, about 2 minutes. MOCAM_BENCH_SCALE=grid runs scale.sh's whole
@@ -27,7 +29,7 @@
 # (first of three DDS domains, default 211), MOCAM_BENCH_SAMPLES (latency samples per
 # configuration and path, default 20000), MOCAM_BENCH_ROUNDS (default 20),
 # MOCAM_BENCH_E8_TMAX (default 20), MOCAM_BENCH_SCALE (row | grid, default row),
-# MOCAM_BENCH_SKIP (comma list of core,cpu,latency,throughput,scale).
+# MOCAM_BENCH_SKIP (comma list of core,cpu,latency,throughput,delivery,scale).
 #
 # Last it prints the targets as markdown table rows, from which docs/PERFORMANCE.md's targets
 # table is regenerated (the load average of the run is in machine.txt and in the rows' notes).
@@ -82,6 +84,11 @@ if ! skip latency; then
   echo "== dds_bench latency ($SAMPLES samples x 5 paths x 4 configurations, $ROUNDS rounds)" >&2
   "$DDS" latency --samples "$SAMPLES" --rounds "$ROUNDS" --domain "$DOMAIN" \
     --json "$OUT/latency.json" > "$OUT/latency.txt"
+fi
+if ! skip delivery; then
+  echo "== dds_bench delivery (shared-memory transport vs data-sharing, 3 rounds)" >&2
+  "$DDS" delivery --samples 3000 --rate 1000 --readers 3 --rounds 3 --domain "$DOMAIN" \
+    --json "$OUT/delivery.json" > "$OUT/delivery.txt" || true
 fi
 if ! skip throughput; then
   echo "== dds_bench throughput: paper-scenario-1" >&2
@@ -205,6 +212,14 @@ for name in ("paper-scenario-1", "eight-robots-obstacles"):
         row("lock-step (steps/s)", "  same vs bare exchange (same robots, peers, watchers, QoS)",
             "%.0f" % th["steps_per_s"], "%.0f" % x["steps_per_s"], "%.1f%%" % (100 * x["share"]),
             "")
+dl = load("delivery.json")
+if dl:
+    for r in dl["summary"]:
+        rs = r["ratios_by_round"]
+        row("delivery (us CPU)", "%s: data-sharing vs SHM transport, 1 writer -> 3 readers" % r["qos"],
+            "%.1f" % r["datasharing_us_per_delivery"], "%.1f" % r["shm_us_per_delivery"],
+            ("by round %s" % " ".join("%.2f" % x for x in rs)) if rs else "",
+            "<= 0.5: %s" % ("met" if rs and max(rs) <= 0.5 else "NOT met"))
 import glob
 scale = [json.load(open(p)) for p in sorted(glob.glob(os.path.join(out, "scale", "*.json")))]
 for r in scale:
