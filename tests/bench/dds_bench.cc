@@ -380,6 +380,24 @@ class Baton {
   int turn_ = 0;
 };
 Baton* g_baton = nullptr;
+
+/// A bare participant with `pqos` on `domain`, once ConfinementViolations has found it confined
+/// to loopback and shared memory. Null with the child's exit status in `*status`: 2 not confined,
+/// 3 not created.
+fdds::DomainParticipant* CreateBareParticipant(const fdds::DomainParticipantQos& pqos, int domain,
+                                               int* status) {
+  const std::vector<std::string> violations = dds::ConfinementViolations(pqos);
+  if (!violations.empty()) {
+    for (const auto& v : violations) std::cerr << "bare participant not confined: " << v << "\n";
+    *status = 2;
+    return nullptr;
+  }
+  fdds::DomainParticipant* p = fdds::DomainParticipantFactory::get_instance()->create_participant(
+      static_cast<fdds::DomainId_t>(domain), pqos, nullptr, fdds::StatusMask::none());
+  if (p == nullptr) *status = 3;
+  return p;
+}
+
 // Alternate path: set once the bare participant exists, so that the process creates its two
 // participants one after the other (created at the same time on two threads, UDP runs
 // sometimes never matched their bare participants: 3 of 80 runs).
@@ -389,17 +407,13 @@ int RunBareChild(const ChildOptions& o, const core::Scenario& scenario, ChildRes
   const bool ping = o.role == "ping";
   const fdds::DomainParticipantQos pqos =
       BareParticipantQos(o.transport == "shm", std::string("mocam-bench/bare/") + o.role);
-  const std::vector<std::string> violations = dds::ConfinementViolations(pqos);
-  if (!violations.empty()) {
-    for (const auto& v : violations) std::cerr << "bare participant not confined: " << v << "\n";
-    return 2;
-  }
   const dds::TopicQos qos = StateQos(o.qos);
   auto* factory = fdds::DomainParticipantFactory::get_instance();
-  fdds::DomainParticipant* p = factory->create_participant(static_cast<fdds::DomainId_t>(o.domain),
-                                                           pqos, nullptr, fdds::StatusMask::none());
-  if (g_bare_created != nullptr) g_bare_created->set_value();
-  if (p == nullptr) return 3;
+  int create_status = 0;
+  fdds::DomainParticipant* p = CreateBareParticipant(pqos, o.domain, &create_status);
+  if (g_bare_created != nullptr && create_status != 2)
+    g_bare_created->set_value();  // tried to create
+  if (p == nullptr) return create_status;
   fdds::TypeSupport type(new msg::RobotStatePubSubType());
   type.register_type(p);
   const std::string a_topic = dds::RobotStateTopic(scenario.shadowees[0].id);
@@ -1225,15 +1239,10 @@ int RunExchangeChild(const ExchangeChildOptions& o) {
   }
   const fdds::DomainParticipantQos pqos =
       BareParticipantQos(true, "mocam-bench/exchange/" + std::to_string(o.index));
-  const std::vector<std::string> violations = dds::ConfinementViolations(pqos);
-  if (!violations.empty()) {
-    for (const auto& v : violations) std::cerr << "bare participant not confined: " << v << "\n";
-    return 2;
-  }
   auto* factory = fdds::DomainParticipantFactory::get_instance();
-  fdds::DomainParticipant* p = factory->create_participant(static_cast<fdds::DomainId_t>(o.domain),
-                                                           pqos, nullptr, fdds::StatusMask::none());
-  if (p == nullptr) return 3;
+  int create_status = 0;
+  fdds::DomainParticipant* p = CreateBareParticipant(pqos, o.domain, &create_status);
+  if (p == nullptr) return create_status;
   // Not the generated type: its getKey is not thread-safe, and here, unlike in the ping-pong,
   // the main thread writes while Fast DDS's threads receive (dds::KeySafeType).
   fdds::TypeSupport type = dds::MakeTypeSupport<msg::RobotState>();
@@ -1584,19 +1593,14 @@ int RunDeliveryChild(const DeliveryChildOptions& o) {
   const bool writer_role = o.role == "writer";
   const fdds::DomainParticipantQos pqos =
       BareParticipantQos(true, "mocam-bench/delivery/" + o.role);
-  const std::vector<std::string> violations = dds::ConfinementViolations(pqos);
-  if (!violations.empty()) {
-    for (const auto& v : violations) std::cerr << "bare participant not confined: " << v << "\n";
-    return 2;
-  }
   const bool control = o.qos == "realtime-control";
   const dds::TopicQos qos =
       StateQos(o.qos == "lockstep" ? "lockstep" : "realtime", o.sharing == "datasharing",
                control ? dds::StateReaderUse::kControl : dds::StateReaderUse::kWatch);
   auto* factory = fdds::DomainParticipantFactory::get_instance();
-  fdds::DomainParticipant* p = factory->create_participant(static_cast<fdds::DomainId_t>(o.domain),
-                                                           pqos, nullptr, fdds::StatusMask::none());
-  if (p == nullptr) return 3;
+  int create_status = 0;
+  fdds::DomainParticipant* p = CreateBareParticipant(pqos, o.domain, &create_status);
+  if (p == nullptr) return create_status;
   fdds::TypeSupport type = dds::MakeTypeSupport<msg::RobotState>();
   type.register_type(p);
   fdds::Topic* topic =

@@ -95,7 +95,9 @@ TEST(LockstepAgentTest, PaperScenario2EqualsCentralRk4) {
   EXPECT_LE(MaxDeviation(testing::PaperScenario2(), 30.0), kTolerance);
 }
 
-TEST(LockstepAgentTest, MultiRobotEqualsCentralRk4) {
+/// Paper scenario 2 grown to two shadowees and three shadowers (η = 1): "prey" chased by
+/// "hunter" and "other", "second" by "third".
+Scenario TwoPreyThreeHunters() {
   Scenario s = testing::PaperScenario2();
   core::Shadowee second = s.shadowees[0];
   second.id = "second";
@@ -117,6 +119,11 @@ TEST(LockstepAgentTest, MultiRobotEqualsCentralRk4) {
   third.initial_theta = std::atan2(10.0, 10.0);
   s.shadowers.push_back(third);
   s.eta = 1.0;
+  return s;
+}
+
+TEST(LockstepAgentTest, MultiRobotEqualsCentralRk4) {
+  const Scenario s = TwoPreyThreeHunters();
   const double dev = MaxDeviation(s, 10.0);
   RecordProperty("max_deviation", std::to_string(dev));
   std::printf("multi-robot max deviation %.3g\n", dev);
@@ -189,42 +196,25 @@ TEST(LockstepAgentTest, EveryRobotAdvancesOnThePeersSamplesOfTheSameStage) {
 /// A team of three shadowers on two shadowees: unicycles and holonomic robots mixed, some with
 /// limits, one unicycle with a given heading and none without.
 Scenario MixedTeam() {
-  Scenario s = testing::PaperScenario2();
-  s.shadowees[0].kinematics = core::Kinematics::kUnicycle;
-  s.shadowees[0].unicycle.look_ahead = 0.15;
-  s.shadowees[0].safety_radius = 0.2;
-  s.shadowees[0].max_speed = 0.8;
-  core::Shadowee second = testing::PaperScenario2().shadowees[0];
-  second.id = "second";
-  second.initial_position = {-20.0, 10.0};
-  second.target = {-5.0, 30.0};
-  second.max_speed = 0.7;
-  s.shadowees.push_back(second);
+  Scenario s = TwoPreyThreeHunters();
+  core::Shadowee& prey = s.shadowees[0];
+  prey.kinematics = core::Kinematics::kUnicycle;
+  prey.unicycle.look_ahead = 0.15;
+  prey.safety_radius = 0.2;
+  prey.max_speed = 0.8;
+  s.shadowees[1].max_speed = 0.7;
   s.shadowers[0].max_speed = 0.9;  // holonomic: its true speed, tangential part included
-  core::Shadower other = s.shadowers[0];
-  other.id = "other";
-  other.focal_point = {5.0, 40.0};
-  other.chases = 0;
-  other.initial_r = 5.0;
-  other.initial_theta = std::atan2(25.0 - 40.0, 0.0 - 5.0);
+  core::Shadower& other = s.shadowers[1];
   other.kinematics = core::Kinematics::kUnicycle;
   other.unicycle.look_ahead = 0.1;
   other.unicycle.max_turn_rate = 2.0;
   other.unicycle.heading = 1.0;
   other.safety_radius = 0.1;
   other.max_speed = 0.6;
-  s.shadowers.push_back(other);
-  core::Shadower third = testing::PaperScenario2().shadowers[0];
-  third.id = "third";
-  third.focal_point = {-30.0, 0.0};
-  third.chases = 1;
-  third.initial_r = 4.0;
-  third.initial_theta = std::atan2(10.0, 10.0);
+  core::Shadower& third = s.shadowers[2];
   third.kinematics = core::Kinematics::kUnicycle;
   third.unicycle.look_ahead = 0.2;
   third.safety_radius = 0.2;
-  s.shadowers.push_back(third);
-  s.eta = 1.0;
   return s;
 }
 
