@@ -109,9 +109,13 @@ set(MOCAM_IT_DOMAIN 219)
 # (docs/RELIABILITY.md).
 set(loss_run_timeout_10 900)
 set(loss_run_timeout_30 1800)
+# At 30 % every lock-step step pays for several repair rounds: the same run with a fifth of the
+# steps (RK4 h = 0.05 s) keeps the test within minutes.
+set(loss_lockstep_scenario_10 ${S}/paper-scenario-2.yaml)
+set(loss_lockstep_scenario_30 ${T}/paper-scenario-2-step-0.05.yaml)
 foreach(percent 10 30)
   mocam_integration_test(fault_message_loss_${percent}_lockstep SCRIPT fault_message_loss.sh SERIAL
-    ARGS ${S}/paper-scenario-2.yaml lockstep ${percent}
+    ARGS ${loss_lockstep_scenario_${percent}} lockstep ${percent}
     ENV MOCAM_RELIABILITY_DIR=${MOCAM_RELIABILITY_DIR} RUN_TIMEOUT_S=${loss_run_timeout_${percent}})
   # Lock-step pays every lost message with a repair (heartbeat period 10 ms), docs/RELIABILITY.md.
   math(EXPR loss_test_timeout "2 * ${loss_run_timeout_${percent}} + 300")
