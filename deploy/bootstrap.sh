@@ -2,8 +2,9 @@
 # mocam bootstrap: installs what is missing on Debian 12, builds, and runs the main job or the tests.
 #
 #   deploy/bootstrap.sh main   # set up, build, run paper scenario 1 as DDS processes (out/...)
-#   deploy/bootstrap.sh test   # set up, build, run every test (Release suite with the lint checks
-#                              # + ASan/UBSan unit tests)
+#   deploy/bootstrap.sh test   # set up (also Node.js and tests/ros2's npm packages), build, run
+#                              # every test (Release suite with the lint checks + ASan/UBSan unit
+#                              # tests)
 #
 # Environment: MOCAM_JOBS (parallel build jobs, default: nproc), MOCAM_SKIP_APT=1 (do not apt-get).
 set -euo pipefail
@@ -35,6 +36,20 @@ install_packages() {
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
 }
 
+# Test only: the byte-level ROS 2 fixtures (tests/ros2) are written by a Node.js serialiser whose
+# npm packages are pinned in tests/ros2/package-lock.json. Checked by command, not by package
+# name: a Node.js from another source (e.g. one that bundles npm) is as good.
+install_test_node() {
+  if [[ ${MOCAM_SKIP_APT:-0} != 1 ]] && ! { command -v node && command -v npm; } >/dev/null; then
+    echo "bootstrap: installing nodejs npm"
+    local sudo=""
+    [[ $(id -u) != 0 ]] && sudo=sudo
+    $sudo apt-get update -qq
+    DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends nodejs npm
+  fi
+  (cd tests/ros2 && npm ci --no-audit --no-fund)
+}
+
 build() {  # build DIR [cmake options...]
   local dir=$1; shift
   cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=Release "$@" >/dev/null
@@ -52,6 +67,7 @@ case "${1:-}" in
     ;;
   test)
     install_packages
+    install_test_node
     # The unit tests under AddressSanitizer and UndefinedBehaviorSanitizer first, then the whole
     # suite (unit, command-line and multi-process tests, and the format and clang-tidy checks)
     # in the Release build.

@@ -18,5 +18,9 @@ endif()
 if(MOCAM_WITH_DDS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/dds/CMakeLists.txt)
   add_subdirectory(dds)
 endif()
+# After dds: ROS 2 compatibility (its participant test uses mocam_dds_test_support).
+if(MOCAM_WITH_DDS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/ros2/CMakeLists.txt)
+  add_subdirectory(ros2)
+endif()
 # Format and clang-tidy checks (label lint).
 add_subdirectory(lint)

@@ -1,0 +1,31 @@
+# tests/ros2: ROS 2 compatibility of the robot-facing endpoints, checked against the real ROS 2
+# definitions (docs/DDS.md, "ROS 2 compatibility, checked").
+#  * ros2.fixtures.generate (fixture setup): tests/ros2/generate_fixtures.js checks idl/mocam.idl
+#    against the .msg files in tests/ros2/msg and writes CDR fixtures with an independent ROS 2
+#    serialiser. Needs node and `npm ci` in tests/ros2; fails without them.
+#  * ros2.fixtures.checked_in: the regenerated fixtures equal tests/ros2/fixtures.json.
+#  * ros2_wire_test: mocam's bytes equal the fixtures' and decode to their values (no DDS).
+#  * ros2_qos_test: the request/offer rules against ROS 2's profiles (no DDS);
+#    ros2_qos_dds_test: the same endpoints on one confined participant (domain 217).
+set(MOCAM_ROS2_FIXTURES ${CMAKE_CURRENT_BINARY_DIR}/fixtures.json)
+
+add_test(NAME ros2.fixtures.generate
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fixtures.sh generate ${PROJECT_SOURCE_DIR}
+                 ${MOCAM_ROS2_FIXTURES})
+set_tests_properties(ros2.fixtures.generate PROPERTIES FIXTURES_SETUP ros2_fixtures
+                     LABELS unit TIMEOUT 120)
+add_test(NAME ros2.fixtures.checked_in
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fixtures.sh compare ${PROJECT_SOURCE_DIR}
+                 ${MOCAM_ROS2_FIXTURES})
+set_tests_properties(ros2.fixtures.checked_in PROPERTIES FIXTURES_REQUIRED ros2_fixtures
+                     LABELS unit)
+
+add_executable(ros2_wire_test ros2_wire_test.cc)
+target_link_libraries(ros2_wire_test PRIVATE GTest::gtest_main mocam_msgs
+                      nlohmann_json::nlohmann_json mocam_warnings)
+target_compile_definitions(ros2_wire_test PRIVATE MOCAM_ROS2_FIXTURES="${MOCAM_ROS2_FIXTURES}")
+set_target_properties(ros2_wire_test PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+gtest_discover_tests(ros2_wire_test
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+  PROPERTIES LABELS unit FIXTURES_REQUIRED ros2_fixtures
+  DISCOVERY_TIMEOUT 60)
