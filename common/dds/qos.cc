@@ -218,7 +218,6 @@ TopicQos CmdVelQos() {
 
 TopicQos MeasuredPoseQos(std::chrono::milliseconds writer_deadline) {
   TopicQos q = ReliableTransientLocal(5);
-  q.writer.reliability().kind = fdds::BEST_EFFORT_RELIABILITY_QOS;
   q.reader.reliability().kind = fdds::BEST_EFFORT_RELIABILITY_QOS;
   q.writer.durability().kind = fdds::VOLATILE_DURABILITY_QOS;
   q.reader.durability().kind = fdds::VOLATILE_DURABILITY_QOS;

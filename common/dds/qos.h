@@ -101,8 +101,11 @@ TopicQos StatusQos(std::optional<ProcessRole> writer_role);
 /// when commands stop (`mocam driver --cmd-timeout-ms`).
 TopicQos CmdVelQos();
 
-/// rt/mocam/robot/<id>/pose (robot driver → agent): ROS 2 sensor-data QoS, best effort, volatile,
-/// keep last 5: the newest pose, never one held back behind a lost one. The reader requests no
+/// rt/mocam/robot/<id>/pose (robot driver → agent): volatile, keep last 5. The reader is ROS 2's
+/// sensor-data QoS, best effort: the newest pose, never one held back behind a lost one. The
+/// writer is reliable, so that it matches ROS 2 subscribers of either reliability, as a stock
+/// robot's reliable odometry publisher does (to a best-effort reader it sends best effort, and
+/// keep last never blocks it). The reader requests no
 /// deadline: a ROS 2 publisher offers none by default, and a requested deadline would not match
 /// it (DEADLINE is request-offered: offered ≤ requested). The writer (`mocam driver`) offers
 /// `writer_deadline` (zero: none), so that a driver that falls behind its rate reports it.

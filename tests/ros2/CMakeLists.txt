@@ -29,3 +29,8 @@ gtest_discover_tests(ros2_wire_test
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
   PROPERTIES LABELS unit FIXTURES_REQUIRED ros2_fixtures
   DISCOVERY_TIMEOUT 60)
+
+# ROS 2's QoS profiles as rmw_fastrtps sets them, and the request/offered rules.
+add_library(mocam_ros2_qos_support STATIC ros2_qos.cc)
+target_link_libraries(mocam_ros2_qos_support PUBLIC mocam_dds PRIVATE mocam_warnings)
+mocam_add_test(ros2_qos_test SOURCES ros2_qos_test.cc LIBS mocam_ros2_qos_support LABELS unit)
