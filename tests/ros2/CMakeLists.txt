@@ -34,3 +34,5 @@ gtest_discover_tests(ros2_wire_test
 add_library(mocam_ros2_qos_support STATIC ros2_qos.cc)
 target_link_libraries(mocam_ros2_qos_support PUBLIC mocam_dds PRIVATE mocam_warnings)
 mocam_add_test(ros2_qos_test SOURCES ros2_qos_test.cc LIBS mocam_ros2_qos_support LABELS unit)
+mocam_add_test(ros2_qos_dds_test SOURCES ros2_qos_dds_test.cc
+               LIBS mocam_ros2_qos_support mocam_dds_test_support LABELS dds)
