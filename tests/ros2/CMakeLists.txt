@@ -5,7 +5,7 @@
 #    serialiser. Needs node and `npm ci` in tests/ros2; fails without them.
 #  * ros2.fixtures.checked_in: the regenerated fixtures equal tests/ros2/fixtures.json.
 #  * ros2_wire_test: mocam's bytes equal the fixtures' and decode to their values (no DDS).
-#  * ros2_qos_test: the request/offer rules against ROS 2's profiles (no DDS);
+#  * ros2_qos_test: the request/offer rules against ROS 2's profiles, type names, no key (no DDS);
 #    ros2_qos_dds_test: the same endpoints on one confined participant (domain 217).
 set(MOCAM_ROS2_FIXTURES ${CMAKE_CURRENT_BINARY_DIR}/fixtures.json)
 

@@ -1,6 +1,7 @@
-// The QoS of mocam's robot-facing endpoints against ROS 2's default and sensor-data profiles as
-// rmw_fastrtps puts them on the wire, by the DDS request/offered rules (no participant;
-// ros2_qos_dds_test checks the same pairs on one). docs/DDS.md, "ROS 2 compatibility, checked".
+// The QoS, type names and keys of mocam's robot-facing endpoints against ROS 2's default and
+// sensor-data profiles as rmw_fastrtps puts them on the wire, by the DDS request/offered rules
+// (no participant; ros2_qos_dds_test checks the same pairs on one). docs/DDS.md, "ROS 2
+// compatibility, checked".
 
 #include "tests/ros2/ros2_qos.h"
 
@@ -11,6 +12,7 @@
 #include <vector>
 
 #include "common/dds/qos.h"
+#include "idl/mocamPubSubTypes.h"
 
 namespace mocam::ros2wire {
 namespace {
@@ -138,6 +140,25 @@ TEST(Ros2QosTest, RobotFacingEndpointsReallocateTheirHistory) {
   EXPECT_NE(dds::CmdVelQos().reader.endpoint().history_memory_policy, fixed);
   EXPECT_NE(dds::MeasuredPoseQos().writer.endpoint().history_memory_policy, fixed);
   EXPECT_NE(dds::MeasuredPoseQos().reader.endpoint().history_memory_policy, fixed);
+}
+
+// A keyed type would make Fast DDS announce the topic as WITH_KEY, which no ROS 2 endpoint
+// matches (ROS 2 messages have no key).
+TEST(Ros2QosTest, RobotFacingTypesAreUnkeyed) {
+  EXPECT_FALSE(geometry_msgs::msg::TwistPubSubType().m_isGetKeyDefined);
+  EXPECT_FALSE(geometry_msgs::msg::TwistStampedPubSubType().m_isGetKeyDefined);
+  EXPECT_FALSE(geometry_msgs::msg::PoseStampedPubSubType().m_isGetKeyDefined);
+  EXPECT_FALSE(nav_msgs::msg::OdometryPubSubType().m_isGetKeyDefined);
+}
+
+// The names DDS matches on: ROS 2's "<pkg>::msg::dds_::<Type>_".
+TEST(Ros2QosTest, RobotFacingTypesHaveRos2Names) {
+  EXPECT_STREQ(geometry_msgs::msg::TwistPubSubType().getName(), "geometry_msgs::msg::dds_::Twist_");
+  EXPECT_STREQ(geometry_msgs::msg::TwistStampedPubSubType().getName(),
+               "geometry_msgs::msg::dds_::TwistStamped_");
+  EXPECT_STREQ(geometry_msgs::msg::PoseStampedPubSubType().getName(),
+               "geometry_msgs::msg::dds_::PoseStamped_");
+  EXPECT_STREQ(nav_msgs::msg::OdometryPubSubType().getName(), "nav_msgs::msg::dds_::Odometry_");
 }
 
 }  // namespace

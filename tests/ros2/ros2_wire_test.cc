@@ -360,24 +360,5 @@ TEST(Ros2WireTest, TwistStampedBothWays) { EXPECT_GE(CheckBothWays<TwistStampedC
 TEST(Ros2WireTest, PoseStampedBothWays) { EXPECT_GE(CheckBothWays<PoseStampedCodec>(), 6); }
 TEST(Ros2WireTest, OdometryBothWays) { EXPECT_GE(CheckBothWays<OdometryCodec>(), 6); }
 
-// A keyed type would make Fast DDS announce the topic as WITH_KEY, which no ROS 2 endpoint
-// matches (ROS 2 messages have no key).
-TEST(Ros2WireTest, RobotFacingTypesAreUnkeyed) {
-  EXPECT_FALSE(geometry_msgs::msg::TwistPubSubType().m_isGetKeyDefined);
-  EXPECT_FALSE(geometry_msgs::msg::TwistStampedPubSubType().m_isGetKeyDefined);
-  EXPECT_FALSE(geometry_msgs::msg::PoseStampedPubSubType().m_isGetKeyDefined);
-  EXPECT_FALSE(nav_msgs::msg::OdometryPubSubType().m_isGetKeyDefined);
-}
-
-// The names DDS matches on: ROS 2's "<pkg>::msg::dds_::<Type>_".
-TEST(Ros2WireTest, RobotFacingTypesHaveRos2Names) {
-  EXPECT_STREQ(geometry_msgs::msg::TwistPubSubType().getName(), "geometry_msgs::msg::dds_::Twist_");
-  EXPECT_STREQ(geometry_msgs::msg::TwistStampedPubSubType().getName(),
-               "geometry_msgs::msg::dds_::TwistStamped_");
-  EXPECT_STREQ(geometry_msgs::msg::PoseStampedPubSubType().getName(),
-               "geometry_msgs::msg::dds_::PoseStamped_");
-  EXPECT_STREQ(nav_msgs::msg::OdometryPubSubType().getName(), "nav_msgs::msg::dds_::Odometry_");
-}
-
 }  // namespace
 }  // namespace mocam::ros2wire
