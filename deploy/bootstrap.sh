@@ -47,7 +47,11 @@ install_test_node() {
     $sudo apt-get update -qq
     DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends nodejs npm
   fi
-  (cd tests/ros2 && npm ci --no-audit --no-fund)
+  # Not fatal: without the packages ctest's ros2.fixtures.generate fails and says why, and the
+  # other tests still run.
+  if ! (cd tests/ros2 && npm ci --no-audit --no-fund); then
+    echo "bootstrap: npm ci in tests/ros2 failed: the ROS 2 fixture tests will fail" >&2
+  fi
 }
 
 build() {  # build DIR [cmake options...]
