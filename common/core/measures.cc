@@ -30,7 +30,9 @@ InstantMeasures Measure(const LyapunovFunction& L, const std::vector<Vec2>& z) {
   m.target_distance.resize(Idx(M));
   for (int k = 0; k < M; ++k) {
     m.target_distance[Idx(k)] = (z[Idx(k)] - s.shadowees[Idx(k)].target).norm();
-    m.all_arrived = m.all_arrived && m.target_distance[Idx(k)] <= s.shadowees[Idx(k)].target_radius;
+    m.all_arrived =
+        m.all_arrived && (s.shadowees[Idx(k)].observed ||
+                          m.target_distance[Idx(k)] <= s.shadowees[Idx(k)].target_radius);
   }
   m.ccl_deviation.resize(s.shadowers.size());
   m.capture_distance.resize(s.shadowers.size());
@@ -66,7 +68,11 @@ RunMonitor::RunMonitor(const LyapunovFunction& L, double L_tolerance)
     : L_(L), tolerance_(L_tolerance) {
   summary_.arrival_time.resize(L.scenario().shadowees.size());
   summary_.capture_time.resize(L.scenario().shadowers.size());
+  summary_.shadower_max_ccl_deviation.assign(L.scenario().shadowers.size(), 0.0);
   summary_.L_monotone_tolerance = L_tolerance;
+  for (const Shadowee& k : L.scenario().shadowees) {
+    if (k.observed) summary_.L_expected_monotone = false;
+  }
 }
 
 const InstantMeasures& RunMonitor::Add(double t, const std::vector<Vec2>& z, double L_value) {
@@ -83,7 +89,11 @@ const InstantMeasures& RunMonitor::Add(double t, const std::vector<Vec2>& z, dou
     if (!(rise <= tolerance_ * std::max(1.0, std::abs(*last_L_)))) out.L_monotone = false;
   }
   last_L_ = L_value;
-  for (double d : last_.ccl_deviation) out.max_ccl_deviation = std::max(out.max_ccl_deviation, d);
+  for (std::size_t j = 0; j < last_.ccl_deviation.size(); ++j) {
+    const double d = last_.ccl_deviation[j];
+    out.max_ccl_deviation = std::max(out.max_ccl_deviation, d);
+    out.shadower_max_ccl_deviation[j] = std::max(out.shadower_max_ccl_deviation[j], d);
+  }
   for (std::size_t k = 0; k < s.shadowees.size(); ++k) {
     if (!out.arrival_time[k] && last_.target_distance[k] <= s.shadowees[k].target_radius) {
       out.arrival_time[k] = t;

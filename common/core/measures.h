@@ -28,7 +28,7 @@ struct InstantMeasures {
       obstacle_clearance;  ///< per robot: min_l |z − o_l| − ro_l − d, m (+∞ if none)
   double robot_clearance =
       0.0;  ///< min over avoiding pairs |z_A − z_B| − d_A − d_B, m (+∞ if none)
-  bool all_arrived = false;   ///< every shadowee inside its target disk
+  bool all_arrived = false;   ///< every shadowee not observed inside its target disk
   bool all_captured = false;  ///< every shadower within the capture radius of its shadowee
   bool converged() const { return all_arrived && all_captured; }
 };
@@ -75,12 +75,16 @@ struct RunSummary {
   bool converged = false;  ///< converged at t_end
   double t_end = 0.0;      ///< s
   double final_L = 0.0;
-  bool L_monotone = true;             ///< L never rose by more than the tolerance between instants
+  bool L_monotone = true;  ///< L never rose by more than the tolerance between instants
+  /// False when a shadowee is observed: it moves on its own, so L̇ ≤ 0 is not a property of the
+  /// run and L_monotone is no verdict (reported as null).
+  bool L_expected_monotone = true;
   double L_monotone_tolerance = 0.0;  ///< the tolerance used, absolute
   /// The largest change L(t_{n+1}) − L(t_n) between consecutive instants: negative when L
   /// decreased everywhere (then it is the smallest decrease).
   double max_L_increase = 0.0;
   double max_ccl_deviation = 0.0;                   ///< m, over all shadowers and instants
+  std::vector<double> shadower_max_ccl_deviation;   ///< m, per shadower over all instants
   std::optional<double> min_obstacle_clearance;     ///< m; absent without obstacles
   std::optional<double> min_robot_clearance;        ///< m; absent without avoiding pairs
   std::vector<std::optional<double>> arrival_time;  ///< per shadowee, s; absent if never

@@ -66,6 +66,10 @@ struct Shadowee {
   std::optional<double> max_speed;
   Kinematics kinematics = Kinematics::kHolonomic;
   UnicycleBody unicycle;  ///< read when kinematics is kUnicycle
+  /// Moved by someone else (a fleet's `plant: observed`, docs/ROBOTS.md): mocam reads its pose
+  /// and never commands it, so its arrival is no part of convergence and L̇ ≤ 0 is not expected
+  /// (docs/MATH.md C). Not a scenario-file key: set from the fleet (runtime::ApplyFleet).
+  bool observed = false;
 };
 
 /// A predator robot constrained to the ray from its focal point (its camouflage constraint line).

@@ -133,6 +133,7 @@ msg::Scenario ToMessage(const core::Scenario& scenario, const RunSettings& run) 
     e.has_max_speed(s.max_speed.has_value());
     e.max_speed(s.max_speed.value_or(0.0));
     ToBody(s, &e);
+    e.observed(s.observed);
     m.shadowees().push_back(std::move(e));
   }
   for (std::size_t j = 0; j < scenario.shadowers.size(); ++j) {
@@ -226,6 +227,7 @@ ScenarioAndRun FromMessage(const msg::Scenario& m) {
     k.safety_radius = e.safety_radius();
     if (e.has_max_speed()) k.max_speed = e.max_speed();
     FromBody(e, "shadowees[" + std::to_string(i) + "].", &k);
+    k.observed = e.observed();
     shadowee_index.emplace(k.id, static_cast<int>(s.shadowees.size()));
     s.shadowees.push_back(std::move(k));
   }

@@ -83,7 +83,8 @@ nlohmann::ordered_json SummaryJson(const core::RunSummary& summary, const core::
   j["left_domain"] = metadata.left_domain;
   j["t_end"] = summary.t_end;
   j["final_L"] = summary.final_L;
-  j["L_monotone"] = summary.L_monotone;
+  j["L_monotone"] = summary.L_expected_monotone ? nlohmann::ordered_json(summary.L_monotone)
+                                                : nlohmann::ordered_json(nullptr);
   j["L_monotone_tolerance"] = summary.L_monotone_tolerance;
   j["max_L_increase"] = summary.max_L_increase;
   j["max_ccl_deviation"] = summary.max_ccl_deviation;
@@ -112,6 +113,7 @@ nlohmann::ordered_json SummaryJson(const core::RunSummary& summary, const core::
     const core::Shadowee& se = scenario.shadowees[k];
     nlohmann::ordered_json entry = {{"id", se.id},
                                     {"role", "shadowee"},
+                                    {"observed", se.observed},
                                     {"target_radius", se.target_radius},
                                     {"arrival_time", OrNull(summary.arrival_time[k])}};
     AddCommandedPeak(se, peak_of(k), &entry);
@@ -126,7 +128,10 @@ nlohmann::ordered_json SummaryJson(const core::RunSummary& summary, const core::
         {"chases", chased < scenario.shadowees.size()
                        ? nlohmann::ordered_json(scenario.shadowees[chased].id)
                        : nlohmann::ordered_json(nullptr)},
-        {"capture_time", OrNull(summary.capture_time[n])}};
+        {"capture_time", OrNull(summary.capture_time[n])},
+        {"max_ccl_deviation", n < summary.shadower_max_ccl_deviation.size()
+                                  ? nlohmann::ordered_json(summary.shadower_max_ccl_deviation[n])
+                                  : nlohmann::ordered_json(nullptr)}};
     AddCommandedPeak(sh, peak_of(scenario.shadowees.size() + n), &entry);
     robots.push_back(std::move(entry));
   }

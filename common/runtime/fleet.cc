@@ -14,6 +14,12 @@ bool Fleet::HasRos2Robots() const {
   return false;
 }
 
+void ApplyFleet(const Fleet& fleet, core::Scenario* scenario) {
+  for (core::Shadowee& k : scenario->shadowees) {
+    k.observed = fleet.Robot(k.id).plant == PlantType::kObserved;
+  }
+}
+
 FleetRobot DefaultRos2Robot(const std::string& robot_id) {
   FleetRobot robot;
   robot.plant = PlantType::kRos2;

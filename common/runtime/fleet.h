@@ -138,6 +138,10 @@ Fleet ParseFleet(const std::string& text, const std::string& file);
 /// real time with time scale 1; no two robots share a topic.
 void ValidateFleetAgainst(const Fleet& fleet, const core::Scenario& scenario);
 
+/// Marks every shadowee the fleet lists as `plant: observed` (core::Shadowee::observed), so that
+/// every process of the run learns it from the published scenario. Validate first.
+void ApplyFleet(const Fleet& fleet, core::Scenario* scenario);
+
 /// The interface `mocam agent --plant driver` and `mocam robot` use without a fleet file:
 /// Twist in the world frame on /mocam/robot/<id>/cmd_vel, PoseStamped in "world" on
 /// /mocam/robot/<id>/pose.

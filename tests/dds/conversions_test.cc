@@ -67,6 +67,7 @@ void ExpectSameScenario(const core::Scenario& a, const core::Scenario& b) {
     EXPECT_SAME(x.safety_radius, y.safety_radius);
     ExpectSameMaxSpeed(x.max_speed, y.max_speed);
     ExpectSameBody(x, y);
+    EXPECT_EQ(x.observed, y.observed);
   }
   ASSERT_EQ(a.shadowers.size(), b.shadowers.size());
   for (std::size_t j = 0; j < a.shadowers.size(); ++j) {
@@ -138,6 +139,15 @@ TEST(ScenarioConversion, RoundTripThroughCdrIsExact) {
   const ScenarioAndRun back = FromMessage(ThroughCdr(ToMessage(s, run)));
   ExpectSameScenario(s, back.scenario);
   EXPECT_EQ(back.run, run);
+}
+
+// A fleet's observed shadowee reaches every process through the published scenario.
+TEST(ScenarioConversion, ObservedShadoweeTravels) {
+  core::Scenario s = test::RichScenario();
+  s.shadowees[1].observed = true;
+  const core::Scenario back = FromMessage(ThroughCdr(ToMessage(s, RunSettings{}))).scenario;
+  EXPECT_FALSE(back.shadowees[0].observed);
+  EXPECT_TRUE(back.shadowees[1].observed);
 }
 
 // The rich scenario's differential drives: every key, absent optional keys stay absent.

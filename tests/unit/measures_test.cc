@@ -166,6 +166,34 @@ TEST(RunMonitorTest, NeverArrivedNeverCaptured) {
   EXPECT_FALSE(sum.min_obstacle_clearance.has_value());
 }
 
+// An observed shadowee moves on its own: capture alone is convergence, its arrival is still
+// measured, and L_monotone is no verdict.
+TEST(RunMonitorTest, ObservedShadoweeConvergesOnCaptureAlone) {
+  Scenario s = testing::PaperScenario1();
+  s.shadowees[0].observed = true;
+  const LyapunovFunction L(s);
+  RunMonitor monitor(L);
+  EXPECT_FALSE(monitor.Add(0.0, {{25, 0}, {10, 0}}, 3.0).converged());
+  EXPECT_TRUE(monitor.Add(1.0, {{5, 5}, {5, 5.2}}, 9.0).converged());  // far from τ, captured
+  const RunSummary& sum = monitor.summary();
+  EXPECT_TRUE(sum.converged);
+  EXPECT_FALSE(sum.arrival_time[0].has_value());
+  EXPECT_EQ(sum.capture_time[0], 1.0);
+  EXPECT_FALSE(sum.L_expected_monotone);
+  EXPECT_FALSE(sum.L_monotone);  // measured all the same
+  // q = (5, 5.2) off the line through f = 0 and p = (5, 5): |5·5.2 − 5·5| / √50.
+  ASSERT_EQ(sum.shadower_max_ccl_deviation.size(), 1u);
+  EXPECT_NEAR(sum.shadower_max_ccl_deviation[0], 1.0 / std::sqrt(50.0), kTol);
+  EXPECT_EQ(sum.shadower_max_ccl_deviation[0], sum.max_ccl_deviation);
+
+  s.shadowees[0].observed = false;
+  const LyapunovFunction commanded(s);
+  RunMonitor other(commanded);
+  other.Add(0.0, {{5, 5}, {5, 5.2}}, 9.0);
+  EXPECT_FALSE(other.summary().converged);  // a commanded shadowee must arrive
+  EXPECT_TRUE(other.summary().L_expected_monotone);
+}
+
 TEST(RunMonitorTest, RobotClearanceOverTheRun) {
   const Scenario s = HandScenario();
   const LyapunovFunction L(s);

@@ -83,6 +83,7 @@ TEST(SummaryJson, PaperScenario1Converges) {
   const Json& prey = j["robots"][0];
   EXPECT_EQ(prey["id"], "shadowee");
   EXPECT_EQ(prey["role"], "shadowee");
+  EXPECT_EQ(prey["observed"], false);
   EXPECT_EQ(prey["target_radius"].get<double>(), 0.5);
   EXPECT_EQ(prey["arrival_time"].get<double>(), *r.summary.arrival_time[0]);
   EXPECT_FALSE(prey.contains("capture_time"));
@@ -91,10 +92,28 @@ TEST(SummaryJson, PaperScenario1Converges) {
   EXPECT_EQ(hunter["role"], "shadower");
   EXPECT_EQ(hunter["chases"], "shadowee");
   EXPECT_EQ(hunter["capture_time"].get<double>(), *r.summary.capture_time[0]);
+  EXPECT_EQ(hunter["max_ccl_deviation"].get<double>(), r.summary.max_ccl_deviation);
   EXPECT_FALSE(hunter.contains("arrival_time"));
   // The run ends at the later of the two events.
   EXPECT_EQ(j["t_end"].get<double>(),
             std::max(prey["arrival_time"].get<double>(), hunter["capture_time"].get<double>()));
+}
+
+// With an observed shadowee L̇ ≤ 0 is no property of the run: L_monotone is null, not a verdict.
+TEST(SummaryJson, ObservedShadoweeHasNoLVerdict) {
+  Scenario s = testing::PaperScenario1();
+  s.shadowees[0].observed = true;
+  const core::LyapunovFunction L(s);
+  core::RunMonitor run(L);
+  run.Add(0.0, {{25, 0}, {10, 0}}, 3.0);
+  run.Add(1.0, {{24, 1}, {11, 1}}, 2.0);
+  core::SimulationResult r;
+  r.summary = run.summary();
+  const Json j = SummaryJson(r.summary, s, SimulationMetadata(s, r));
+  EXPECT_TRUE(j["L_monotone"].is_null());
+  EXPECT_EQ(j["robots"][0]["observed"], true);
+  EXPECT_EQ(j["robots"][1]["max_ccl_deviation"].get<double>(),
+            r.summary.shadower_max_ccl_deviation[0]);
 }
 
 TEST(SummaryJson, ObstacleClearanceWithObstacles) {
@@ -191,9 +210,10 @@ TEST(SummaryJson, CommandedPeaksAgainstTheirLimits) {
   // The new keys follow the role's own, in this order.
   std::vector<std::string> keys;
   for (const auto& item : hunter.items()) keys.push_back(item.key());
-  EXPECT_EQ(keys, (std::vector<std::string>{"id", "role", "chases", "capture_time", "kinematics",
-                                            "max_commanded_speed", "max_speed",
-                                            "max_commanded_turn_rate", "max_turn_rate"}));
+  EXPECT_EQ(keys,
+            (std::vector<std::string>{"id", "role", "chases", "capture_time", "max_ccl_deviation",
+                                      "kinematics", "max_commanded_speed", "max_speed",
+                                      "max_commanded_turn_rate", "max_turn_rate"}));
 }
 
 TEST(SummaryJson, NoLimitsAndUnmeasuredPeaksAreNull) {
