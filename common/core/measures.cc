@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <sstream>
 
 #include "common/core/index.h"
+#include "common/core/robot_ids.h"
 
 namespace mocam::core {
 
@@ -64,6 +66,53 @@ InstantMeasures Measure(const LyapunovFunction& L, const std::vector<Vec2>& z) {
   return m;
 }
 
+std::string DescribeStall(const Scenario& scenario, const Stall& stall) {
+  std::ostringstream out;
+  out << "stalled at t = " << stall.t << " s (since t = " << stall.t_from << " s), L = " << stall.L
+      << "; not done:";
+  for (std::size_t n = 0; n < stall.robots.size(); ++n) {
+    out << (n == 0 ? " " : ", ") << RobotId(scenario, stall.robots[n]) << " at ("
+        << stall.positions[n].x() << ", " << stall.positions[n].y() << ")";
+  }
+  if (stall.robots.empty()) out << " none";
+  return out.str();
+}
+
+void RunMonitor::UpdateStall(double t, const std::vector<Vec2>& z, double L_value) {
+  const Scenario& s = L_.scenario();
+  const IntegrationOptions& o = s.integration;
+  const double dt = t - last_t_;
+  if (!(dt > 0.0)) return;
+  bool still = !last_.converged() && std::abs(L_value - *last_L_) <=
+                                         o.stall_L_rate * std::max(1.0, std::abs(L_value)) * dt;
+  for (std::size_t i = 0; still && i < z.size(); ++i) {
+    still = (z[i] - last_z_[i]).norm() <= o.stall_speed * dt;
+  }
+  if (!still) {
+    stall_from_.reset();
+    return;
+  }
+  if (!stall_from_) stall_from_ = last_t_;
+  // A relative margin: the instants are sums of steps, so t - t_from may fall a rounding short.
+  if (t - *stall_from_ < o.stall_time_s * (1.0 - 1e-9)) return;
+  last_.stalled = true;
+  if (summary_.stall) return;
+  Stall stall;
+  stall.t_from = *stall_from_;
+  stall.t = t;
+  stall.L = L_value;
+  const int M = s.num_shadowees();
+  for (int i = 0; i < static_cast<int>(z.size()); ++i) {
+    const bool done = i < M ? s.shadowees[Idx(i)].observed ||
+                                  last_.target_distance[Idx(i)] <= s.shadowees[Idx(i)].target_radius
+                            : last_.capture_distance[Idx(i - M)] <= s.capture_radius;
+    if (done) continue;
+    stall.robots.push_back(i);
+    stall.positions.push_back(z[Idx(i)]);
+  }
+  summary_.stall = std::move(stall);
+}
+
 RunMonitor::RunMonitor(const LyapunovFunction& L, double L_tolerance)
     : L_(L), tolerance_(L_tolerance) {
   summary_.arrival_time.resize(L.scenario().shadowees.size());
@@ -87,8 +136,11 @@ const InstantMeasures& RunMonitor::Add(double t, const std::vector<Vec2>& z, dou
     const double rise = L_value - *last_L_;
     out.max_L_increase = out.instants == 2 ? rise : std::max(out.max_L_increase, rise);
     if (!(rise <= tolerance_ * std::max(1.0, std::abs(*last_L_)))) out.L_monotone = false;
+    UpdateStall(t, z, L_value);
   }
   last_L_ = L_value;
+  last_t_ = t;
+  last_z_ = z;
   for (std::size_t j = 0; j < last_.ccl_deviation.size(); ++j) {
     const double d = last_.ccl_deviation[j];
     out.max_ccl_deviation = std::max(out.max_ccl_deviation, d);

@@ -7,6 +7,7 @@
 /// recorded instant) measure with the same code.
 
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "common/core/lyapunov.h"
@@ -31,6 +32,8 @@ struct InstantMeasures {
   bool all_arrived = false;   ///< every shadowee not observed inside its target disk
   bool all_captured = false;  ///< every shadower within the capture radius of its shadowee
   bool converged() const { return all_arrived && all_captured; }
+  /// The run is stuck at this instant (docs/MATH.md I; RunMonitor, which sees the history).
+  bool stalled = false;
 };
 
 /// Measures of the state with robot positions z.
@@ -70,6 +73,18 @@ class CommandedPeakMonitor {
   std::vector<double> turn_rate_;   ///< unicycle: max |ω|
 };
 
+/// Where a run got stuck (docs/MATH.md I).
+struct Stall {
+  double t_from = 0.0;      ///< s: the stall conditions held from here on
+  double t = 0.0;           ///< s: the first instant they had held for stall_time
+  double L = 0.0;           ///< L at t
+  std::vector<int> robots;  ///< the robots not done at t (not arrived / not captured), ascending
+  std::vector<Vec2> positions;  ///< their positions at t, m
+};
+
+/// "stalled at t = 55.2 s (since t = 45.2 s), L = 297.4; not done: a at (0, 3.05), …".
+std::string DescribeStall(const Scenario& scenario, const Stall& stall);
+
 /// Everything summary.json reports of a run.
 struct RunSummary {
   bool converged = false;  ///< converged at t_end
@@ -92,6 +107,8 @@ struct RunSummary {
   std::size_t instants = 0;                         ///< how many instants were measured
   /// Per robot: the largest commanded motion seen, against its limits (docs/MATH.md E, F).
   std::vector<CommandedPeak> commanded_peak;
+  /// The first stall of the run, if it had one.
+  std::optional<Stall> stall;
 };
 
 /// Accumulates RunSummary over the instants of a run, in time order.
@@ -101,17 +118,24 @@ class RunMonitor {
   explicit RunMonitor(const LyapunovFunction& L, double L_tolerance = 1e-12);
 
   /// Adds the instant t with robot positions z and Lyapunov value L_value.
-  /// Returns the instant's measures.
+  /// Returns the instant's measures. Speeds and the rate of L are those between this instant
+  /// and the one before (the integration step, or the recorded row spacing).
   const InstantMeasures& Add(double t, const std::vector<Vec2>& z, double L_value);
 
   const RunSummary& summary() const { return summary_; }
 
  private:
+  /// docs/MATH.md I, between the previous instant and t; sets last_.stalled and summary_.stall.
+  void UpdateStall(double t, const std::vector<Vec2>& z, double L_value);
+
   const LyapunovFunction& L_;
   double tolerance_;
   RunSummary summary_;
   InstantMeasures last_;
   std::optional<double> last_L_;
+  double last_t_ = 0.0;
+  std::vector<Vec2> last_z_;
+  std::optional<double> stall_from_;  ///< since when the stall conditions have held
 };
 
 }  // namespace mocam::core

@@ -109,6 +109,12 @@ struct IntegrationOptions {
   double abs_tol = 1e-10;           ///< DOPRI5 absolute tolerance
   double rel_tol = 1e-10;           ///< DOPRI5 relative tolerance
   bool stop_when_converged = true;  ///< end at the first instant every robot has arrived/captured
+  /// A stall (docs/MATH.md I): not converged, every robot slower than `stall_speed` and L
+  /// changing by less than `stall_L_rate` · max(1, L) per second, for `stall_time` seconds.
+  double stall_time_s = 10.0;     ///< s of scenario time
+  double stall_speed = 0.01;      ///< m/s
+  double stall_L_rate = 1e-3;     ///< 1/s, relative to max(1, L)
+  bool stop_when_stalled = true;  ///< end the run at the first stalled instant
 };
 
 /// How the robots of a distributed run step (docs/MATH.md C).

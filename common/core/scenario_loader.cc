@@ -26,8 +26,17 @@ const Keys kTopLevelKeys = {"version",        "name",      "description", "eta",
 const Keys kRunKeys = {"mode", "control_rate_hz", "time_scale", "stale_timeout_ms"};
 const Keys kDefaultsKeys = {"gains",      "safety_radius", "target_radius", "max_speed",
                             "kinematics", "look_ahead",    "max_turn_rate"};
-const Keys kIntegrationKeys = {
-    "method", "step", "t_max", "record_interval", "abs_tol", "rel_tol", "stop_when_converged"};
+const Keys kIntegrationKeys = {"method",
+                               "step",
+                               "t_max",
+                               "record_interval",
+                               "abs_tol",
+                               "rel_tol",
+                               "stop_when_converged",
+                               "stall_time",
+                               "stall_speed",
+                               "stall_L_rate",
+                               "stop_when_stalled"};
 const Keys kShadoweeKeys = {"id",         "position",      "target",    "target_radius",
                             "gains",      "safety_radius", "max_speed", "kinematics",
                             "look_ahead", "max_turn_rate", "heading"};
@@ -248,6 +257,18 @@ class Parser : public StrictYamlReader {
     }
     if (const YAML::Node v = Get(n, "stop_when_converged"); v.IsDefined()) {
       o->stop_when_converged = Bool(v, "integration.stop_when_converged");
+    }
+    if (const YAML::Node v = Get(n, "stall_time"); v.IsDefined()) {
+      o->stall_time_s = Number(v, "integration.stall_time", Bound::kPositive);
+    }
+    if (const YAML::Node v = Get(n, "stall_speed"); v.IsDefined()) {
+      o->stall_speed = Number(v, "integration.stall_speed", Bound::kPositive);
+    }
+    if (const YAML::Node v = Get(n, "stall_L_rate"); v.IsDefined()) {
+      o->stall_L_rate = Number(v, "integration.stall_L_rate", Bound::kPositive);
+    }
+    if (const YAML::Node v = Get(n, "stop_when_stalled"); v.IsDefined()) {
+      o->stop_when_stalled = Bool(v, "integration.stop_when_stalled");
     }
   }
 

@@ -116,6 +116,9 @@ class Validator {
     Check(o.record_interval_s, Bound::kPositive, "integration.record_interval");
     Check(o.abs_tol, Bound::kPositive, "integration.abs_tol");
     Check(o.rel_tol, Bound::kPositive, "integration.rel_tol");
+    Check(o.stall_time_s, Bound::kPositive, "integration.stall_time");
+    Check(o.stall_speed, Bound::kPositive, "integration.stall_speed");
+    Check(o.stall_L_rate, Bound::kPositive, "integration.stall_L_rate");
     if (o.t_max_s < o.step_s) {
       Fail("integration.t_max", FormatNumber(o.t_max_s),
            "must be >= integration.step = " + FormatNumber(o.step_s));

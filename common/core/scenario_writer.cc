@@ -50,7 +50,11 @@ std::string ScenarioToYaml(const Scenario& s) {
       << "  record_interval: " << Num(i.record_interval_s) << "\n"
       << "  abs_tol: " << Num(i.abs_tol) << "\n"
       << "  rel_tol: " << Num(i.rel_tol) << "\n"
-      << "  stop_when_converged: " << (i.stop_when_converged ? "true" : "false") << "\n";
+      << "  stop_when_converged: " << (i.stop_when_converged ? "true" : "false") << "\n"
+      << "  stall_time: " << Num(i.stall_time_s) << "\n"
+      << "  stall_speed: " << Num(i.stall_speed) << "\n"
+      << "  stall_L_rate: " << Num(i.stall_L_rate) << "\n"
+      << "  stop_when_stalled: " << (i.stop_when_stalled ? "true" : "false") << "\n";
   out << "run:\n"
       << "  mode: " << (s.run.mode == RunMode::kLockstep ? "lockstep" : "realtime") << "\n"
       << "  control_rate_hz: " << Num(s.run.control_rate_hz) << "\n"

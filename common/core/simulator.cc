@@ -104,6 +104,10 @@ class RunLoop {
       result_->stop_reason = "converged";
       return false;
     }
+    if (m.stalled && L_.scenario().integration.stop_when_stalled) {
+      result_->stop_reason = "stalled";
+      return false;
+    }
     return true;
   }
 

@@ -185,6 +185,10 @@ msg::Scenario ToMessage(const core::Scenario& scenario, const RunSettings& run) 
   i.abs_tol(in.abs_tol);
   i.rel_tol(in.rel_tol);
   i.stop_when_converged(in.stop_when_converged);
+  i.stall_time_s(in.stall_time_s);
+  i.stall_speed(in.stall_speed);
+  i.stall_L_rate(in.stall_L_rate);
+  i.stop_when_stalled(in.stop_when_stalled);
   m.integration(i);
   return m;
 }
@@ -280,6 +284,10 @@ ScenarioAndRun FromMessage(const msg::Scenario& m) {
   in.abs_tol = i.abs_tol();
   in.rel_tol = i.rel_tol();
   in.stop_when_converged = i.stop_when_converged();
+  in.stall_time_s = i.stall_time_s();
+  in.stall_speed = i.stall_speed();
+  in.stall_L_rate = i.stall_L_rate();
+  in.stop_when_stalled = i.stop_when_stalled();
   return out;
 }
 

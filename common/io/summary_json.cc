@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "common/core/index.h"
+#include "common/core/robot_ids.h"
 #include "common/io/io_error.h"
 
 namespace mocam::io {
@@ -91,6 +92,15 @@ nlohmann::ordered_json SummaryJson(const core::RunSummary& summary, const core::
   j["min_obstacle_clearance"] = OrNull(summary.min_obstacle_clearance);
   j["min_robot_clearance"] = OrNull(summary.min_robot_clearance);
   j["capture_radius"] = scenario.capture_radius;
+  j["stall"] = nullptr;
+  if (const std::optional<core::Stall>& stall = summary.stall) {
+    nlohmann::ordered_json robots = nlohmann::ordered_json::array();
+    for (std::size_t n = 0; n < stall->robots.size(); ++n) {
+      robots.push_back({{"id", core::RobotId(scenario, stall->robots[n])},
+                        {"position", {stall->positions[n].x(), stall->positions[n].y()}}});
+    }
+    j["stall"] = {{"t_from", stall->t_from}, {"t", stall->t}, {"L", stall->L}, {"robots", robots}};
+  }
   j["gaps"] = nlohmann::ordered_json::array();
   for (const RunMetadata::Gap& g : metadata.gaps) {
     j["gaps"].push_back({{"t_from", g.t_from}, {"t_to", g.t_to}, {"robots", g.robots}});
@@ -103,6 +113,10 @@ nlohmann::ordered_json SummaryJson(const core::RunSummary& summary, const core::
       {"abs_tol", o.abs_tol},
       {"rel_tol", o.rel_tol},
       {"stop_when_converged", o.stop_when_converged},
+      {"stall_time", o.stall_time_s},
+      {"stall_speed", o.stall_speed},
+      {"stall_L_rate", o.stall_L_rate},
+      {"stop_when_stalled", o.stop_when_stalled},
   };
   j["steps"] = OrNull(metadata.steps);
   j["evaluations"] = OrNull(metadata.evaluations);

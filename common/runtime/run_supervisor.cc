@@ -72,10 +72,13 @@ std::optional<std::uint64_t> RunUnderWayFinder::OnStatus(const std::string& name
   return std::nullopt;
 }
 
-std::string DoneReason(bool converged, double t_end) {
+std::string DoneReason(const core::Scenario& scenario, const core::RunSummary& summary) {
+  if (!summary.converged && summary.stall && summary.stall->t == summary.t_end) {
+    return core::DescribeStall(scenario, *summary.stall);
+  }
   std::ostringstream why;
-  why << (converged ? "converged" : "t_max reached without convergence") << " at t = " << t_end
-      << " s";
+  why << (summary.converged ? "converged" : "t_max reached without convergence")
+      << " at t = " << summary.t_end << " s";
   return why.str();
 }
 

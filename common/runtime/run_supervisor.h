@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "common/core/measures.h"
 #include "common/runtime/process_state.h"
 
 namespace mocam::runtime {
@@ -96,8 +97,9 @@ class RunUnderWayFinder {
   std::set<std::string> heard_;
 };
 
-/// DONE's reason: "converged at t = 12.3 s" or "t_max reached without convergence at t = ...".
-std::string DoneReason(bool converged, double t_end);
+/// DONE's reason: "converged at t = 12.3 s", core::DescribeStall's text for a run that ends
+/// stalled, or "t_max reached without convergence at t = ...".
+std::string DoneReason(const core::Scenario& scenario, const core::RunSummary& summary);
 /// STOP's reason for a robot silent too long.
 std::string SilentReason(const std::string& robot_id, std::chrono::seconds lost_timeout);
 

@@ -174,6 +174,7 @@ void PrintSummary(const core::Scenario& s, const core::SimulationResult& r,
               ? ", h = " + Human(o.step_s) + " s, "
               : ", tolerances " + Human(o.abs_tol) + " abs / " + Human(o.rel_tol) + " rel, ")
       << r.steps << " steps, " << r.evaluations << " evaluations\n";
+  if (m.stall) out << "  " << core::DescribeStall(s, *m.stall) << "\n";
   out << "  final L              " << Human(m.final_L) << "\n";
   out << "  L monotone           " << (m.L_monotone ? "yes" : "NO") << " (max rise "
       << Human(m.max_L_increase) << ", tolerance " << Human(m.L_monotone_tolerance)
@@ -260,7 +261,8 @@ std::function<int()> SetupSimulate(CLI::App& app) {
   app.footer(
       "Writes DIR/scenario.yaml (a copy of FILE), DIR/trace.csv, DIR/summary.json and, unless\n"
       "--no-plot, DIR/figures.gp, DIR/paths.png and DIR/lyapunov.png (docs/OUTPUTS.md).\n"
-      "Exit status: 0 if the run converged, 1 if it did not (t_max reached, the domain left) or\n"
+      "Exit status: 0 if the run converged, 1 if it did not (t_max reached, stalled, the domain "
+      "left) or\n"
       "its outputs could not be written, 2 for a bad command line or scenario (nothing is run).");
   return [a]() { return RunSimulate(*a); };
 }

@@ -271,7 +271,7 @@ class Coordinator {
       }
       if (end) {
         const core::RunSummary& summary = monitor.summary();
-        end_reason_ = runtime::DoneReason(summary.converged, summary.t_end);
+        end_reason_ = runtime::DoneReason(run_.scenario, summary);
         Command(msg::COMMAND_DONE, summary.t_end, step, end_reason_);
         Log("done: " + end_reason_ + ", final L = " + std::to_string(summary.final_L));
         return summary.converged ? 0 : 1;

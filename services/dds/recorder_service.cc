@@ -156,7 +156,10 @@ class Recorder {
         if (end.RealtimeFinished(Clock::now(), observer_.rows()->frontier())) {
           RecordAligned(end.until());
           RecordLast(end.until());
-          stop_reason_ = end_reason;
+          const core::RunSummary& measured = monitor_.summary();
+          const bool stalled =
+              !measured.converged && measured.stall && measured.stall->t == measured.t_end;
+          stop_reason_ = stalled ? "stalled" : end_reason;
           break;
         }
       }
@@ -190,7 +193,7 @@ class Recorder {
     if (n % stride == 0 || last) trace_.Append(row);
     if (last) {
       finished_ = true;
-      stop_reason_ = m.converged() ? "converged" : "t_max";
+      stop_reason_ = m.converged() ? "converged" : m.stalled ? "stalled" : "t_max";
     }
   }
 

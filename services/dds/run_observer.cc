@@ -54,6 +54,7 @@ bool RunObserver::OnWriterLost(const WriterLost& lost) { return filter_.OnWriter
 bool RunObserver::EndsRun(const core::InstantMeasures& m, std::uint64_t step, double t_s) const {
   const core::IntegrationOptions& opt = run_.scenario.integration;
   if (m.converged() && opt.stop_when_converged) return true;
+  if (m.stalled && opt.stop_when_stalled) return true;
   if (lockstep()) return step >= core::FixedStepCount(opt);
   return t_s >= opt.t_max_s;
 }

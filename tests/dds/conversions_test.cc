@@ -99,6 +99,10 @@ void ExpectSameScenario(const core::Scenario& a, const core::Scenario& b) {
   EXPECT_SAME(a.integration.abs_tol, b.integration.abs_tol);
   EXPECT_SAME(a.integration.rel_tol, b.integration.rel_tol);
   EXPECT_EQ(a.integration.stop_when_converged, b.integration.stop_when_converged);
+  EXPECT_SAME(a.integration.stall_time_s, b.integration.stall_time_s);
+  EXPECT_SAME(a.integration.stall_speed, b.integration.stall_speed);
+  EXPECT_SAME(a.integration.stall_L_rate, b.integration.stall_L_rate);
+  EXPECT_EQ(a.integration.stop_when_stalled, b.integration.stop_when_stalled);
 }
 
 // Serialises `m` to CDR and back, as a DataWriter and a DataReader would.

@@ -88,6 +88,10 @@ core::Scenario RichScenario() {
   s.integration.abs_tol = 1e-12;
   s.integration.rel_tol = 3e-11;
   s.integration.stop_when_converged = false;
+  s.integration.stall_time_s = 7.25;
+  s.integration.stall_speed = 0.003;
+  s.integration.stall_L_rate = 2.5e-4;
+  s.integration.stop_when_stalled = false;
   return s;
 }
 

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/support/paper_scenarios.h"
+
 namespace mocam::runtime {
 namespace {
 
@@ -96,8 +98,25 @@ TEST(RunUnderWayFinder, NoRunOnceEveryAgentWasHeardIdle) {
 }
 
 TEST(DoneReason, SaysHowTheRunEnded) {
-  EXPECT_EQ(DoneReason(true, 12.5), "converged at t = 12.5 s");
-  EXPECT_EQ(DoneReason(false, 40), "t_max reached without convergence at t = 40 s");
+  const core::Scenario s = testing::PaperScenario1();
+  core::RunSummary summary;
+  summary.converged = true;
+  summary.t_end = 12.5;
+  EXPECT_EQ(DoneReason(s, summary), "converged at t = 12.5 s");
+  summary.converged = false;
+  summary.t_end = 40;
+  EXPECT_EQ(DoneReason(s, summary), "t_max reached without convergence at t = 40 s");
+  core::Stall stall;
+  stall.t_from = 20;
+  stall.t = 30;
+  stall.L = 12.5;
+  stall.robots = {0};
+  stall.positions = {{1, 2}};
+  summary.stall = stall;  // earlier than the end: the run went on (stop_when_stalled false)
+  EXPECT_EQ(DoneReason(s, summary), "t_max reached without convergence at t = 40 s");
+  summary.t_end = 30;
+  EXPECT_EQ(DoneReason(s, summary),
+            "stalled at t = 30 s (since t = 20 s), L = 12.5; not done: shadowee at (1, 2)");
 }
 
 }  // namespace

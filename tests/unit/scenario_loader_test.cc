@@ -569,6 +569,10 @@ TEST(ScenarioLoaderTest, IntegrationBlock) {
   abs_tol: 1.0e-9
   rel_tol: 1.0e-8
   stop_when_converged: false
+  stall_time: 4.5
+  stall_speed: 0.002
+  stall_L_rate: 1.0e-5
+  stop_when_stalled: false
 )";
   const Scenario s = LoadScenarioString(text, "");
   EXPECT_EQ(s.integration.method, IntegratorKind::kDopri5);
@@ -578,6 +582,10 @@ TEST(ScenarioLoaderTest, IntegrationBlock) {
   EXPECT_EQ(s.integration.abs_tol, 1e-9);
   EXPECT_EQ(s.integration.rel_tol, 1e-8);
   EXPECT_FALSE(s.integration.stop_when_converged);
+  EXPECT_EQ(s.integration.stall_time_s, 4.5);
+  EXPECT_EQ(s.integration.stall_speed, 0.002);
+  EXPECT_EQ(s.integration.stall_L_rate, 1e-5);
+  EXPECT_FALSE(s.integration.stop_when_stalled);
   EXPECT_EQ(DescribeScenario(s),
             "minimal: 1 shadowee, 1 shadower, 0 obstacles; dopri5 h0=0.001 s, abs_tol=1e-09, "
             "rel_tol=1e-08, t_max=50 s");

@@ -43,6 +43,10 @@ void ExpectSameScenario(const Scenario& a, const Scenario& b) {
   EXPECT_EQ(a.integration.abs_tol, b.integration.abs_tol);
   EXPECT_EQ(a.integration.rel_tol, b.integration.rel_tol);
   EXPECT_EQ(a.integration.stop_when_converged, b.integration.stop_when_converged);
+  EXPECT_EQ(a.integration.stall_time_s, b.integration.stall_time_s);
+  EXPECT_EQ(a.integration.stall_speed, b.integration.stall_speed);
+  EXPECT_EQ(a.integration.stall_L_rate, b.integration.stall_L_rate);
+  EXPECT_EQ(a.integration.stop_when_stalled, b.integration.stop_when_stalled);
   EXPECT_EQ(a.run.mode, b.run.mode);
   EXPECT_EQ(a.run.control_rate_hz, b.run.control_rate_hz);
   EXPECT_EQ(a.run.time_scale, b.run.time_scale);
