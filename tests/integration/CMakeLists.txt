@@ -87,6 +87,12 @@ foreach(name paper-scenario-2-unicycle-hunter mixed-team-speed-limits)
   mocam_integration_test(realtime_${test_name}
     ARGS ${S}/${name}.yaml realtime --time-scale 10 --rate 50 ENV EXPECT_LIMITS_HELD=1)
 endforeach()
+# Stalls (docs/MATH.md I): a shadowee boxed by obstacles ends "stalled", in lock-step equal to
+# `mocam simulate` to the bit, and in real time.
+mocam_integration_test(lockstep_stalled SCRIPT stalled_run.sh
+  ARGS ${T}/stalls/boxed-by-obstacles.yaml lockstep)
+mocam_integration_test(realtime_stalled SCRIPT stalled_run.sh
+  ARGS ${T}/stalls/boxed-by-obstacles.yaml realtime --time-scale 5 --rate 50)
 
 # Faults (docs/RELIABILITY.md); figures go to build/reliability/*.tsv.
 set(MOCAM_RELIABILITY_DIR ${CMAKE_BINARY_DIR}/reliability)
