@@ -133,6 +133,7 @@ msg::Scenario ToMessage(const core::Scenario& scenario, const RunSettings& run) 
     e.has_max_speed(s.max_speed.has_value());
     e.max_speed(s.max_speed.value_or(0.0));
     ToBody(s, &e);
+    e.observed(s.observed);
     m.shadowees().push_back(std::move(e));
   }
   for (std::size_t j = 0; j < scenario.shadowers.size(); ++j) {
@@ -184,6 +185,10 @@ msg::Scenario ToMessage(const core::Scenario& scenario, const RunSettings& run) 
   i.abs_tol(in.abs_tol);
   i.rel_tol(in.rel_tol);
   i.stop_when_converged(in.stop_when_converged);
+  i.stall_time_s(in.stall_time_s);
+  i.stall_speed(in.stall_speed);
+  i.stall_L_rate(in.stall_L_rate);
+  i.stop_when_stalled(in.stop_when_stalled);
   m.integration(i);
   return m;
 }
@@ -226,6 +231,7 @@ ScenarioAndRun FromMessage(const msg::Scenario& m) {
     k.safety_radius = e.safety_radius();
     if (e.has_max_speed()) k.max_speed = e.max_speed();
     FromBody(e, "shadowees[" + std::to_string(i) + "].", &k);
+    k.observed = e.observed();
     shadowee_index.emplace(k.id, static_cast<int>(s.shadowees.size()));
     s.shadowees.push_back(std::move(k));
   }
@@ -278,6 +284,10 @@ ScenarioAndRun FromMessage(const msg::Scenario& m) {
   in.abs_tol = i.abs_tol();
   in.rel_tol = i.rel_tol();
   in.stop_when_converged = i.stop_when_converged();
+  in.stall_time_s = i.stall_time_s();
+  in.stall_speed = i.stall_speed();
+  in.stall_L_rate = i.stall_L_rate();
+  in.stop_when_stalled = i.stop_when_stalled();
   return out;
 }
 

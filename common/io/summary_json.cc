@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "common/core/index.h"
+#include "common/core/robot_ids.h"
 #include "common/io/io_error.h"
 
 namespace mocam::io {
@@ -83,13 +84,23 @@ nlohmann::ordered_json SummaryJson(const core::RunSummary& summary, const core::
   j["left_domain"] = metadata.left_domain;
   j["t_end"] = summary.t_end;
   j["final_L"] = summary.final_L;
-  j["L_monotone"] = summary.L_monotone;
+  j["L_monotone"] = summary.L_expected_monotone ? nlohmann::ordered_json(summary.L_monotone)
+                                                : nlohmann::ordered_json(nullptr);
   j["L_monotone_tolerance"] = summary.L_monotone_tolerance;
   j["max_L_increase"] = summary.max_L_increase;
   j["max_ccl_deviation"] = summary.max_ccl_deviation;
   j["min_obstacle_clearance"] = OrNull(summary.min_obstacle_clearance);
   j["min_robot_clearance"] = OrNull(summary.min_robot_clearance);
   j["capture_radius"] = scenario.capture_radius;
+  j["stall"] = nullptr;
+  if (const std::optional<core::Stall>& stall = summary.stall) {
+    nlohmann::ordered_json robots = nlohmann::ordered_json::array();
+    for (std::size_t n = 0; n < stall->robots.size(); ++n) {
+      robots.push_back({{"id", core::RobotId(scenario, stall->robots[n])},
+                        {"position", {stall->positions[n].x(), stall->positions[n].y()}}});
+    }
+    j["stall"] = {{"t_from", stall->t_from}, {"t", stall->t}, {"L", stall->L}, {"robots", robots}};
+  }
   j["gaps"] = nlohmann::ordered_json::array();
   for (const RunMetadata::Gap& g : metadata.gaps) {
     j["gaps"].push_back({{"t_from", g.t_from}, {"t_to", g.t_to}, {"robots", g.robots}});
@@ -102,6 +113,10 @@ nlohmann::ordered_json SummaryJson(const core::RunSummary& summary, const core::
       {"abs_tol", o.abs_tol},
       {"rel_tol", o.rel_tol},
       {"stop_when_converged", o.stop_when_converged},
+      {"stall_time", o.stall_time_s},
+      {"stall_speed", o.stall_speed},
+      {"stall_L_rate", o.stall_L_rate},
+      {"stop_when_stalled", o.stop_when_stalled},
   };
   j["steps"] = OrNull(metadata.steps);
   j["evaluations"] = OrNull(metadata.evaluations);
@@ -112,6 +127,7 @@ nlohmann::ordered_json SummaryJson(const core::RunSummary& summary, const core::
     const core::Shadowee& se = scenario.shadowees[k];
     nlohmann::ordered_json entry = {{"id", se.id},
                                     {"role", "shadowee"},
+                                    {"observed", se.observed},
                                     {"target_radius", se.target_radius},
                                     {"arrival_time", OrNull(summary.arrival_time[k])}};
     AddCommandedPeak(se, peak_of(k), &entry);
@@ -126,7 +142,10 @@ nlohmann::ordered_json SummaryJson(const core::RunSummary& summary, const core::
         {"chases", chased < scenario.shadowees.size()
                        ? nlohmann::ordered_json(scenario.shadowees[chased].id)
                        : nlohmann::ordered_json(nullptr)},
-        {"capture_time", OrNull(summary.capture_time[n])}};
+        {"capture_time", OrNull(summary.capture_time[n])},
+        {"max_ccl_deviation", n < summary.shadower_max_ccl_deviation.size()
+                                  ? nlohmann::ordered_json(summary.shadower_max_ccl_deviation[n])
+                                  : nlohmann::ordered_json(nullptr)}};
     AddCommandedPeak(sh, peak_of(scenario.shadowees.size() + n), &entry);
     robots.push_back(std::move(entry));
   }
