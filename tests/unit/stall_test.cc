@@ -118,6 +118,12 @@ std::vector<std::string> ExpectedStalled(const fs::path& file) {
   return ids;
 }
 
+SimulationResult SimulateUnrecorded(const Scenario& s) {
+  SimulationHooks hooks;
+  hooks.record = false;
+  return Simulate(s, hooks);
+}
+
 std::vector<fs::path> YamlFiles(const fs::path& dir) {
   std::vector<fs::path> files;
   for (const fs::directory_entry& e : fs::directory_iterator(dir)) {
@@ -136,9 +142,7 @@ TEST(StallCatalogue, EveryScenarioEndsStalledWithTheRobotsItNames) {
     const std::vector<std::string> expected = ExpectedStalled(file);
     ASSERT_FALSE(expected.empty()) << "no '# expect stalled: ...' first line";
     const Scenario s = LoadScenarioFile(file.string());
-    SimulationHooks hooks;
-    hooks.record = false;
-    const SimulationResult r = Simulate(s, hooks);
+    const SimulationResult r = SimulateUnrecorded(s);
     EXPECT_EQ(r.stop_reason, "stalled");
     EXPECT_FALSE(r.summary.converged);
     ASSERT_TRUE(r.summary.stall.has_value());
@@ -161,9 +165,7 @@ TEST(StallCatalogue, NoConvergingScenarioIsEverCalledStalled) {
     Scenario s = LoadScenarioFile(file.string());
     // To t_max: a robot at rest after convergence must not count as stuck either.
     s.integration.stop_when_converged = false;
-    SimulationHooks hooks;
-    hooks.record = false;
-    const SimulationResult r = Simulate(s, hooks);
+    const SimulationResult r = SimulateUnrecorded(s);
     EXPECT_EQ(r.stop_reason, "t_max");
     EXPECT_TRUE(r.summary.converged);
     EXPECT_FALSE(r.summary.stall.has_value());
