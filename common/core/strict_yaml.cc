@@ -164,8 +164,8 @@ bool StrictYamlReader::CheckDocuments(const std::string& text) const {
     const auto pos = static_cast<std::size_t>(second.pos);
     if (text.compare(pos, 3, "---") == 0 || text.compare(pos, 1, "%") == 0) {
       Fail(second, "", "",
-           "the file holds more than one YAML document; a scenario file holds exactly one "
-           "(remove the extra '---')");
+           "the file holds more than one YAML document; it must hold exactly one (remove the "
+           "extra '---')");
     }
     const std::string token = pos < text.size() ? Printable(text.substr(pos, 1)) : "";
     Fail(second, "", "", "not valid YAML: unexpected '" + token + "' where a value should start");

@@ -6,4 +6,4 @@
 file(GLOB MOCAM_RUNTIME_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 add_library(mocam_runtime STATIC ${MOCAM_RUNTIME_SOURCES})
 target_include_directories(mocam_runtime PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(mocam_runtime PUBLIC mocam_core PRIVATE mocam_warnings)
+target_link_libraries(mocam_runtime PUBLIC mocam_core PRIVATE yaml-cpp mocam_warnings)

@@ -126,7 +126,8 @@ struct Fleet {
   bool HasRos2Robots() const;
 };
 
-/// Reads a fleet file. Throws core::ScenarioError (file unreadable, YAML, schema).
+/// Reads a fleet file. Throws core::ScenarioError (file unreadable, YAML, schema, two endpoints
+/// of the file on one topic).
 Fleet LoadFleetFile(const std::string& path);
 /// Reads fleet YAML text; `file` names it in messages.
 Fleet ParseFleet(const std::string& text, const std::string& file);
@@ -135,7 +136,8 @@ Fleet ParseFleet(const std::string& text, const std::string& file);
 /// every listed robot exists; `body` commands only for unicycles and `world` only for holonomic
 /// robots; observed robots are shadowees; a ros2 robot has a `max_speed` (and a unicycle its
 /// `max_turn_rate`) so that its commands are bounded; a run with a ros2 or observed robot is
-/// real time with time scale 1; no two robots share a topic.
+/// real time with time scale 1. (That no two endpoints share a topic is a rule of the file
+/// alone, checked by ParseFleet.)
 void ValidateFleetAgainst(const Fleet& fleet, const core::Scenario& scenario);
 
 /// The interface `mocam agent --plant driver` and `mocam robot` use without a fleet file:

@@ -1,0 +1,6 @@
+# expect: :6:75: robots.hunter_h.pose.frame_id = odom frame: must be a frame name of 1 to 255 printable ASCII characters without spaces
+robots:
+  hunter_h:
+    plant: ros2
+    command: {topic: /a/cmd_vel, type: geometry_msgs/msg/Twist, frame: world}
+    pose: {topic: /a/pose, type: geometry_msgs/msg/PoseStamped, frame_id: odom frame}

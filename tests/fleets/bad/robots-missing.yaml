@@ -1,0 +1,2 @@
+# expect: :2:1: robots: required key is missing
+coordinator: {host: h1}

@@ -1,0 +1,7 @@
+# expect: :7:33: robots.hunter_h.simulated.position_noise = -0.1: must be >= 0
+robots:
+  hunter_h:
+    plant: ros2
+    command: {topic: /a/cmd_vel, type: geometry_msgs/msg/Twist, frame: world}
+    pose: {topic: /a/pose, type: geometry_msgs/msg/PoseStamped}
+    simulated: {position_noise: -0.1}

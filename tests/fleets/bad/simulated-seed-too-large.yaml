@@ -1,0 +1,7 @@
+# expect: :7:23: robots.hunter_h.simulated.seed = 4294967296: must be a whole number, 0..4294967295
+robots:
+  hunter_h:
+    plant: ros2
+    command: {topic: /a/cmd_vel, type: geometry_msgs/msg/Twist, frame: world}
+    pose: {topic: /a/pose, type: geometry_msgs/msg/PoseStamped}
+    simulated: {seed: 4294967296}
