@@ -18,6 +18,7 @@
 #include "common/core/scenario_loader.h"
 #include "common/core/strict_yaml.h"
 #include "common/runtime/fleet.h"
+#include "common/runtime/fleet_summary.h"
 
 namespace mocam::runtime {
 namespace {
@@ -59,18 +60,6 @@ constexpr std::size_t kMaxFrameIdLength = 255;
 constexpr double kMaxRate_hz = 1000.0;
 constexpr double kMaxCmdTimeout_ms = 600000.0;
 constexpr double kMaxSeed = 4294967295.0;
-
-const char* PlantName(PlantType plant) {
-  switch (plant) {
-    case PlantType::kSim:
-      return "sim";
-    case PlantType::kRos2:
-      return "ros2";
-    case PlantType::kObserved:
-      return "observed";
-  }
-  return "sim";
-}
 
 /// Empty if `topic` is a fully qualified ROS 2 topic name as rmw_validate_full_topic_name and
 /// the ROS 2 naming rules accept it; else the rule it breaks.
@@ -188,7 +177,7 @@ class FleetParser : public core::StrictYamlReader {
 
   std::string Host(const YAML::Node& n, const std::string& path) const {
     static const std::regex kHost("h([1-9]|[1-5][0-9]|6[0-4])");
-    const std::string host = Text(n, path);
+    std::string host = Text(n, path);
     if (!std::regex_match(host, kHost)) {
       Fail(path, Printable(host), "must be a test-bed host h1..h64 (docs/TESTBED.md)");
     }
@@ -196,7 +185,7 @@ class FleetParser : public core::StrictYamlReader {
   }
 
   std::string Topic(const YAML::Node& n, const std::string& path) const {
-    const std::string topic = Text(n, path);
+    std::string topic = Text(n, path);
     if (const std::string fault = TopicNameFault(topic); !fault.empty()) {
       Fail(path, Printable(topic), fault);
     }
@@ -204,7 +193,7 @@ class FleetParser : public core::StrictYamlReader {
   }
 
   std::string FrameId(const YAML::Node& n, const std::string& path) const {
-    const std::string frame_id = Text(n, path);
+    std::string frame_id = Text(n, path);
     bool printable = !frame_id.empty() && frame_id.size() <= kMaxFrameIdLength;
     for (const char c : frame_id) printable = printable && c > ' ' && c < 0x7f;
     if (!printable) {

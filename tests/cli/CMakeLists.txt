@@ -2,6 +2,10 @@
 #   cli.validate.bad.<stem>   every tests/scenarios/bad/*.yaml: exit status 2, the expected
 #                             substring (its first line "# expect: ...") on stderr, no crash
 #   cli.validate.good.<stem>  every deploy/scenarios/*.yaml: exit status 0, "<name>: ...: valid"
+#   cli.validate.fleet.bad.<stem>   every tests/fleets/bad/*.yaml with `--fleet`: exit status 2
+#                             and exactly the message its first line gives
+#   cli.validate.fleet.good.<stem>  every deploy/fleets/*.yaml with its scenario: status 0 and the
+#                             fleet's summary
 #   cli.help.<sub>            `mocam <sub> --help` for every sub-command: status 0, a usage line
 #   cli.help.listed           `mocam --help` lists exactly the sub-commands tested above
 #   cli.unknown_subcommand    `mocam bogus`: status 2, "unknown sub-command 'bogus'"
@@ -27,6 +31,37 @@ foreach(file ${MOCAM_GOOD_SCENARIOS})
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(cli.validate.good.${stem} PROPERTIES LABELS cli TIMEOUT 30)
 endforeach()
+
+set(MOCAM_VALIDATE_FLEET_CHECK ${CMAKE_CURRENT_SOURCE_DIR}/validate_fleet_check.cmake)
+file(GLOB MOCAM_BAD_FLEETS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/fleets/bad/*.yaml)
+foreach(file ${MOCAM_BAD_FLEETS})
+  get_filename_component(stem ${file} NAME_WE)
+  add_test(NAME cli.validate.fleet.bad.${stem}
+    COMMAND ${CMAKE_COMMAND} -DMOCAM=$<TARGET_FILE:mocam> -DFLEET=tests/fleets/bad/${stem}.yaml
+            -DSCENARIO=tests/fleets/scenarios/realtime-mixed.yaml -DEXPECT=bad
+            -P ${MOCAM_VALIDATE_FLEET_CHECK}
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(cli.validate.fleet.bad.${stem} PROPERTIES LABELS cli TIMEOUT 30)
+endforeach()
+file(GLOB MOCAM_DEPLOY_FLEETS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/deploy/fleets/*.yaml)
+foreach(file ${MOCAM_DEPLOY_FLEETS})
+  get_filename_component(name ${file} NAME)
+  string(REGEX REPLACE "\\.fleet\\.yaml$" "" stem ${name})
+  add_test(NAME cli.validate.fleet.good.${stem}
+    COMMAND ${CMAKE_COMMAND} -DMOCAM=$<TARGET_FILE:mocam> -DFLEET=deploy/fleets/${name}
+            -DEXPECT=good -P ${MOCAM_VALIDATE_FLEET_CHECK}
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(cli.validate.fleet.good.${stem} PROPERTIES LABELS cli TIMEOUT 30)
+endforeach()
+# A fleet file that does not exist: status 2 and a message naming it.
+add_test(NAME cli.validate.fleet.missing_file
+  COMMAND ${CMAKE_COMMAND} -DMOCAM=$<TARGET_FILE:mocam>
+          -DFILE=deploy/scenarios/paper-scenario-1.yaml
+          -DFLEET=tests/fleets/does-not-exist.yaml -DEXPECT=bad
+          "-DEXPECTED=tests/fleets/does-not-exist.yaml: cannot open the fleet file"
+          -P ${MOCAM_VALIDATE_CHECK}
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.validate.fleet.missing_file PROPERTIES LABELS cli TIMEOUT 30)
 
 # A file that does not exist: status 2 and a message naming it.
 add_test(NAME cli.validate.missing_file

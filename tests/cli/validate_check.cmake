@@ -1,6 +1,6 @@
 # Runs `mocam validate` once and checks its exit status and output.
 #   cmake -DMOCAM=<binary> -DEXPECT=bad|good|help|no_argument [-DFILE=<scenario>]
-#         [-DEXPECTED=<substring>] -P validate_check.cmake
+#         [-DEXPECTED=<substring>] [-DFLEET=<fleet file>] -P validate_check.cmake
 # bad:  status exactly 2 (a signal or any other status fails), stderr contains EXPECTED, or else
 #       the text after "# expect: " on the file's first line; no "internal error".
 # good: status 0, stdout is one line "<name>: ...: valid" where <name> is the file's stem.
@@ -28,10 +28,14 @@ if(EXPECT STREQUAL "no_argument")
   return()
 endif()
 
-execute_process(COMMAND ${MOCAM} validate ${FILE} RESULT_VARIABLE status OUTPUT_VARIABLE out
-                ERROR_VARIABLE err)
+set(args)
+if(FLEET)
+  set(args --fleet ${FLEET})
+endif()
+execute_process(COMMAND ${MOCAM} validate ${FILE} ${args} RESULT_VARIABLE status
+                OUTPUT_VARIABLE out ERROR_VARIABLE err)
 # RESULT_VARIABLE holds the exit status, or a text such as "Segmentation fault" for a signal.
-set(report "mocam validate ${FILE}\nstatus: '${status}'\nstdout:\n${out}\nstderr:\n${err}")
+set(report "mocam validate ${FILE} ${args}\nstatus: '${status}'\nstdout:\n${out}\nstderr:\n${err}")
 
 if(EXPECT STREQUAL "bad")
   if(NOT DEFINED EXPECTED)

@@ -43,7 +43,7 @@ std::vector<std::string> YamlFilesIn(const std::string& dir) {
 std::string HeaderValue(const std::string& path, const std::string& prefix) {
   std::ifstream in(path, std::ios::binary);
   std::string line;
-  while (std::getline(in, line) && line.rfind("#", 0) == 0) {
+  while (std::getline(in, line) && line.rfind('#', 0) == 0) {
     if (line.rfind(prefix, 0) == 0) return line.substr(prefix.size());
   }
   return "";
