@@ -93,4 +93,12 @@ std::vector<std::string> AwaitedPoses(const Fleet& fleet, const core::Scenario& 
   return awaited;
 }
 
+std::vector<std::string> NonSimRobotIds(const Fleet& fleet, const core::Scenario& scenario) {
+  std::vector<std::string> ids;
+  for (const std::string& id : RobotIds(scenario)) {
+    if (fleet.Robot(id).plant != PlantType::kSim) ids.push_back(id);
+  }
+  return ids;
+}
+
 }  // namespace mocam::runtime

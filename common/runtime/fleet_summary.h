@@ -29,4 +29,8 @@ std::string DescribeFleet(const Fleet& fleet, const core::Scenario& scenario);
 /// The ros2 and observed robots of `scenario` whose poses a run waits for, as "id on topic".
 std::vector<std::string> AwaitedPoses(const Fleet& fleet, const core::Scenario& scenario);
 
+/// The ids of the ros2 and observed robots of `scenario` (shadowees first): the robots a
+/// `mocam run --simulate-robots` starts a stand-in `mocam robot` for.
+std::vector<std::string> NonSimRobotIds(const Fleet& fleet, const core::Scenario& scenario);
+
 }  // namespace mocam::runtime

@@ -1,6 +1,7 @@
-// `mocam run FILE --out DIR`: a distributed run on this host. The coordinator, the recorder and
-// one agent per robot run as separate processes of this same binary, supervised by
-// services/launcher (docs/LAUNCHER.md).
+// `mocam run FILE --out DIR [--fleet FLEET [--simulate-robots]]`: a distributed run on this host.
+// The coordinator, the recorder, one agent per robot and, with --simulate-robots, one stand-in per
+// ROS 2 robot run as separate processes of this same binary, supervised by services/launcher
+// (docs/LAUNCHER.md, docs/ROBOTS.md).
 
 #include <unistd.h>
 
@@ -19,6 +20,8 @@
 #include "common/core/distributed_run.h"
 #include "common/core/scenario_loader.h"
 #include "common/log/log.h"
+#include "common/runtime/fleet.h"
+#include "common/runtime/fleet_summary.h"
 #include "services/cli/command_registry.h"
 #include "services/cli/log_option.h"
 #include "services/launcher/launch.h"
@@ -47,6 +50,8 @@ struct RunArgs {
   double ready_timeout_s = 0.0;
   double grace_s = kDefaultGrace_s;
   std::string log_level;
+  std::string fleet_file;
+  bool simulate_robots = false;
   CLI::Option* domain_opt = nullptr;
   CLI::Option* mode_opt = nullptr;
   CLI::Option* rate_opt = nullptr;
@@ -94,7 +99,30 @@ int RunRun(const RunArgs& a) {
   if (a.stale_opt->count() > 0) run.stale_timeout_ms = a.stale_timeout_ms;
   core::CheckDistributedRun(scenario, run);
 
-  for (const char* role : {"coordinator", "agent", "recorder"}) {
+  // The fleet is checked against the run as it will go: the scenario with the command line's
+  // overrides, which may not slow a ROS 2 robot's clock or step it in lock-step either.
+  std::optional<runtime::Fleet> fleet;
+  if (!a.fleet_file.empty()) {
+    fleet = runtime::LoadFleetFile(a.fleet_file);
+    if (fleet->HasRos2Robots()) {
+      const std::string why = ": a run with a ros2 or observed robot (" + a.fleet_file + ") ";
+      if (a.time_scale_opt->count() > 0 && run.time_scale != 1.0) {
+        return Fail(kExitBadInput, "--time-scale " + launcher::FormatDouble(run.time_scale) + why +
+                                       "runs at the wall clock's pace; it must be 1");
+      }
+      if (a.mode_opt->count() > 0 && run.mode != core::RunMode::kRealtime) {
+        return Fail(kExitBadInput, "--mode " + a.mode + why + "runs in real time");
+      }
+    }
+    core::Scenario as_run = scenario;
+    as_run.run = run;
+    runtime::ValidateFleetAgainst(*fleet, as_run);
+  }
+  const bool real_robots = fleet && fleet->HasRos2Robots() && !a.simulate_robots;
+
+  std::vector<const char*> roles = {"coordinator", "agent", "recorder"};
+  if (a.simulate_robots) roles.push_back("robot");
+  for (const char* role : roles) {
     if (!HasCommand(role)) {
       return Fail(kExitBadInput, std::string("this mocam has no '") + role +
                                      "' command (built with MOCAM_WITH_DDS=OFF?); `mocam run` "
@@ -112,7 +140,7 @@ int RunRun(const RunArgs& a) {
           const char* value = std::getenv(name);
           return value == nullptr ? std::nullopt : std::optional<std::string>(value);
         },
-        ::getpid(), [](int d) { return launcher::ShmDomainInUse(d); });
+        ::getpid(), [](int d) { return launcher::ShmDomainInUse(d); }, real_robots);
   } catch (const launcher::LaunchConfigError& e) {
     return Fail(kExitBadInput, e.what());
   }
@@ -140,11 +168,16 @@ int RunRun(const RunArgs& a) {
   plan.rate_hz = run.control_rate_hz;
   plan.time_scale = run.time_scale;
   plan.stale_timeout_ms = run.stale_timeout_ms;
+  if (fleet) {
+    plan.fleet_file = fs::absolute(a.fleet_file).string();
+    if (a.simulate_robots) plan.simulated_robot_ids = runtime::NonSimRobotIds(*fleet, scenario);
+  }
+  const int num_processes =
+      scenario.num_robots() + 2 + static_cast<int>(plan.simulated_robot_ids.size());
   // Passed only when it differs from the coordinator's own 60 s (more than 40 processes).
-  const double ready_timeout_s =
-      a.ready_timeout_opt->count() > 0
-          ? a.ready_timeout_s
-          : launcher::DefaultReadyTimeoutSeconds(scenario.num_robots() + 2);
+  const double ready_timeout_s = a.ready_timeout_opt->count() > 0
+                                     ? a.ready_timeout_s
+                                     : launcher::DefaultReadyTimeoutSeconds(num_processes);
   if (a.ready_timeout_opt->count() > 0 || ready_timeout_s > launcher::kCoordinatorReadyTimeout_s) {
     plan.ready_timeout_s = ready_timeout_s;
   }
@@ -172,6 +205,23 @@ int RunRun(const RunArgs& a) {
                       launcher::FormatDouble(std::round(timeout_s)) + " s; output in " +
                       plan.out_dir,
                   launcher::Stream::kStdout);
+  if (fleet) {
+    std::string robots = std::to_string(plan.simulated_robot_ids.size()) + " simulated robot";
+    robots += plan.simulated_robot_ids.size() == 1 ? "" : "s";
+    for (const std::string& id : plan.simulated_robot_ids) robots += " " + id;
+    console.Message("fleet " + a.fleet_file + (a.simulate_robots ? "; " + robots : ""),
+                    launcher::Stream::kStdout);
+  }
+  if (real_robots) {
+    std::string topics;
+    for (const std::string& awaited : runtime::AwaitedPoses(*fleet, scenario)) {
+      topics += (topics.empty() ? "" : ", ") + awaited;
+    }
+    console.Message("the agents wait for the real robots' poses on domain " +
+                        std::to_string(domain.domain_id) + ": " + topics +
+                        " (no robot: add --simulate-robots)",
+                    launcher::Stream::kStdout);
+  }
   return launcher::Launch(settings, console).exit_code;
 }
 
@@ -185,8 +235,9 @@ std::function<int()> SetupRun(CLI::App& app) {
                                "lockstep)")
                     ->check(CLI::IsMember({"lockstep", "realtime"}));
   a->domain_opt = app.add_option("--domain", a->domain,
-                                 "DDS domain id 0..232; default MOCAM_DOMAIN_ID, else one derived "
-                                 "from the PID in 100..199 (docs/LAUNCHER.md)")
+                                 "DDS domain id 0..232; default MOCAM_DOMAIN_ID, else "
+                                 "ROS_DOMAIN_ID, else (with real ROS 2 robots) 0, else one "
+                                 "derived from the PID in 100..149 (docs/LAUNCHER.md)")
                       ->check(CLI::Range(0, launcher::kMaxDomainId));
   app.add_option("--profile", a->profile,
                  "DDS profile of every process: local, lan or discovery-server (default: "
@@ -216,14 +267,27 @@ std::function<int()> SetupRun(CLI::App& app) {
                  "Seconds the other processes get to end after the coordinator, and a process "
                  "between SIGTERM and SIGKILL, > 0 (default 5)")
       ->check(CLI::PositiveNumber);
+  CLI::Option* fleet_opt =
+      app.add_option("--fleet", a->fleet_file,
+                     "Fleet file (YAML, docs/ROBOTS.md): which robots are ROS 2 robots and on "
+                     "which topics; checked against the scenario before anything starts, and "
+                     "given to every agent");
+  app.add_flag("--simulate-robots", a->simulate_robots,
+               "Start one `mocam robot --id X --fleet FLEET` per ros2 or observed robot of the "
+               "fleet, before the agents: a stand-in that speaks the robot's topics and types")
+      ->needs(fleet_opt);
   a->log_level_opt = AddLogLevelOption(app, &a->log_level);
   a->log_level_opt->description(
       "Events logged on stderr by this command and every process it starts: " +
       std::string(log::LevelNames()) + " (default info; docs/LOGGING.md)");
   app.footer(
       "Starts `mocam recorder`, one `mocam agent` per robot and `mocam coordinator` as separate\n"
-      "processes on this host and prefixes each line they print with [name]. Ctrl-C (SIGINT) or\n"
-      "SIGTERM stops them all: SIGTERM, SIGKILL after --grace; a second signal kills at once.\n"
+      "processes on this host (with --simulate-robots also one `mocam robot` per ROS 2 robot)\n"
+      "and prefixes each line they print with [name]. Without --simulate-robots, the agents of\n"
+      "ROS 2 robots wait for the real robots' poses, on the domain --domain, MOCAM_DOMAIN_ID,\n"
+      "ROS_DOMAIN_ID or else 0 names. A ros2 or observed robot needs real time at time scale 1.\n"
+      "Ctrl-C (SIGINT) or SIGTERM stops them all: SIGTERM, SIGKILL after --grace; a second\n"
+      "signal kills at once.\n"
       "Exit status: the coordinator's (0 converged, 1 not, 2 bad input); 2 for a bad command\n"
       "line or scenario (nothing started); 1 for a timeout, a process that cannot start, or a\n"
       "recorder that failed; 128+N if the coordinator died of signal N; 130 after Ctrl-C.");

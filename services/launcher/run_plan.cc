@@ -27,8 +27,10 @@ std::optional<int> ParseDomain(const std::string& text) {
 
 std::string AgentName(const std::string& robot_id) { return "agent " + robot_id; }
 
+std::string RobotName(const std::string& robot_id) { return "robot " + robot_id; }
+
 DomainChoice ChooseDomain(std::optional<int> option, const EnvLookup& env, pid_t pid,
-                          const std::function<bool(int)>& in_use) {
+                          const std::function<bool(int)>& in_use, bool on_robots_domain) {
   if (option) {
     if (*option < 0 || *option > kMaxDomainId) {
       throw LaunchConfigError("--domain " + std::to_string(*option) +
@@ -37,15 +39,19 @@ DomainChoice ChooseDomain(std::optional<int> option, const EnvLookup& env, pid_t
     }
     return {*option, "--domain"};
   }
-  if (const std::optional<std::string> text = env("MOCAM_DOMAIN_ID"); text && !text->empty()) {
+  for (const char* variable : {"MOCAM_DOMAIN_ID", "ROS_DOMAIN_ID"}) {
+    const std::optional<std::string> text = env(variable);
+    if (!text || text->empty()) continue;
     const std::optional<int> d = ParseDomain(*text);
     if (!d) {
-      throw LaunchConfigError("MOCAM_DOMAIN_ID=\"" + *text +
+      throw LaunchConfigError(std::string(variable) + "=\"" + *text +
                               "\": the DDS domain id must be an integer in [0, " +
                               std::to_string(kMaxDomainId) + "]");
     }
-    return {*d, "MOCAM_DOMAIN_ID"};
+    return {*d, variable};
   }
+  // ROS 2 robots left at their defaults are on domain 0; a derived domain would never meet them.
+  if (on_robots_domain) return {0, "the ROS 2 default"};
   const std::vector<int> domains = DerivedDomains();
   const std::size_t n = domains.size();
   const std::size_t first = static_cast<std::size_t>(pid < 0 ? 0 : pid) % n;
@@ -82,8 +88,20 @@ std::vector<ChildSpec> BuildRunPlan(const RunPlanOptions& o,
 
   std::vector<ChildSpec> plan;
   plan.push_back(role(kRecorderName, {"recorder", "--out", o.out_dir}));
-  for (const std::string& id : robot_ids)
-    plan.push_back(role(AgentName(id), {"agent", "--id", id}));
+  for (const std::string& id : o.simulated_robot_ids) {
+    ChildSpec spec;
+    spec.name = RobotName(id);
+    spec.program = o.executable;
+    spec.argv = {o.argv0, "robot", "--id", id, "--fleet", o.fleet_file};
+    spec.env = {{"MOCAM_LOG_PREFIX", "0"}, {"MOCAM_DOMAIN_ID", domain}};
+    if (!o.profile.empty()) spec.env.emplace_back("MOCAM_DDS_PROFILE", o.profile);
+    plan.push_back(spec);
+  }
+  for (const std::string& id : robot_ids) {
+    std::vector<std::string> agent = {"agent", "--id", id};
+    if (!o.fleet_file.empty()) agent.insert(agent.end(), {"--fleet", o.fleet_file});
+    plan.push_back(role(AgentName(id), agent));
+  }
   std::vector<std::string> coordinator = {"coordinator", o.scenario_file, "--mode", o.mode};
   if (o.rate_hz) coordinator.insert(coordinator.end(), {"--rate", FormatDouble(*o.rate_hz)});
   if (o.time_scale) {

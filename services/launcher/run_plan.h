@@ -1,8 +1,9 @@
 #pragma once
 
 /// @file
-/// What `mocam run` starts: the command line of the coordinator, the recorder and one agent per
-/// robot, the DDS domain of the run and the default wall-clock bound. Pure functions.
+/// What `mocam run` starts: the command line of the coordinator, the recorder, one agent per
+/// robot and, with --simulate-robots, one stand-in per ROS 2 robot; the DDS domain of the run and
+/// the default wall-clock bound. Pure functions.
 
 #include <sys/types.h>
 
@@ -22,10 +23,12 @@ class LaunchConfigError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// Child names: "coordinator", "recorder", "agent <robot id>".
+/// Child names: "coordinator", "recorder", "agent <robot id>", "robot <robot id>".
 inline constexpr const char* kCoordinatorName = "coordinator";
 inline constexpr const char* kRecorderName = "recorder";
 std::string AgentName(const std::string& robot_id);
+/// The stand-in process of a ROS 2 robot (`mocam robot`).
+std::string RobotName(const std::string& robot_id);
 
 /// Largest DDS domain id (the RTPS port formula; same as dds::kMaxDomainId).
 inline constexpr int kMaxDomainId = 232;
@@ -36,19 +39,22 @@ inline constexpr int kLastDerivedDomain = 149;
 
 struct DomainChoice {
   int domain_id = 0;
-  /// "--domain", "MOCAM_DOMAIN_ID", "derived from PID 1234".
+  /// "--domain", "MOCAM_DOMAIN_ID", "ROS_DOMAIN_ID", "the ROS 2 default",
+  /// "derived from PID 1234".
   std::string origin;
 };
 
 using EnvLookup = std::function<std::optional<std::string>(const char* variable)>;
 
 /// The domain of a run: `option` (--domain) if given; else MOCAM_DOMAIN_ID if set and not
-/// empty; else derived from `pid`: domain 100 + (pid mod 50), moving on to the next one
-/// (cyclically within 100..149) while `in_use(domain)` says a live participant of that domain
-/// is on this host (with all taken, the first). Values must be integers in [0, 232]; throws
-/// LaunchConfigError naming the option or variable.
+/// empty; else ROS_DOMAIN_ID if set and not empty (the precedence of every role, docs/DDS.md).
+/// Else, with `on_robots_domain` (the run talks to real ROS 2 robots, which are on their own
+/// domain), 0, the ROS 2 default. Else derived from `pid`: domain 100 + (pid mod 50), moving on
+/// to the next one (cyclically within 100..149) while `in_use(domain)` says a live participant of
+/// that domain is on this host (with all taken, the first). Values must be integers in
+/// [0, 232]; throws LaunchConfigError naming the option or variable.
 DomainChoice ChooseDomain(std::optional<int> option, const EnvLookup& env, pid_t pid,
-                          const std::function<bool(int)>& in_use);
+                          const std::function<bool(int)>& in_use, bool on_robots_domain = false);
 
 /// What the run looks like; every path absolute.
 struct RunPlanOptions {
@@ -66,15 +72,25 @@ struct RunPlanOptions {
   std::optional<double> ready_timeout_s;
   /// Every process's --log-level; passed only when set (their own default is info).
   std::optional<std::string> log_level;
+  /// The fleet file (docs/ROBOTS.md) every agent and every stand-in robot reads; empty: none.
+  std::string fleet_file;
+  /// The robots whose stand-in `mocam robot` runs in place of the ROS 2 robot
+  /// (`mocam run --simulate-robots`); needs `fleet_file`.
+  std::vector<std::string> simulated_robot_ids;
 };
 
-/// The recorder, one agent per robot id (in the order given) and the coordinator, last:
+/// The recorder, one stand-in per simulated robot, one agent per robot id (in the order given)
+/// and the coordinator, last:
 ///   mocam recorder --out DIR --domain N [--profile P] [--log-level L]
-///   mocam agent --id ROBOT --domain N [--profile P] [--log-level L]
+///   mocam robot --id ROBOT --fleet FLEET
+///   mocam agent --id ROBOT [--fleet FLEET] --domain N [--profile P] [--log-level L]
 ///   mocam coordinator FILE --domain N --mode M [--rate HZ] [--time-scale X]
 ///                     [--stale-timeout-ms MS] [--profile P] [--log-level L]
 /// Each with MOCAM_LOG_PREFIX=0 in its environment: the launcher prefixes their lines with
-/// "[name] " itself, so they leave out their own "[role/id] " (common/log/log.h).
+/// "[name] " itself, so they leave out their own "[role/id] " (common/log/log.h). A stand-in
+/// robot takes its domain (and profile) from the environment, MOCAM_DOMAIN_ID=N
+/// [MOCAM_DDS_PROFILE=P], which every DDS role reads: its command line is the one a user types
+/// next to a real robot's. Stand-ins start before the agents, whose first pose they provide.
 std::vector<ChildSpec> BuildRunPlan(const RunPlanOptions& options,
                                     const std::vector<std::string>& robot_ids);
 

@@ -123,3 +123,13 @@ foreach(case dopri5_lockstep dopri5_scenario_mode)
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(cli.run.refused.${case} PROPERTIES LABELS cli TIMEOUT 60)
 endforeach()
+
+# `mocam run --fleet` refuses a fleet that does not fit the run, before it starts any process
+# (tests/cli/run_fleet_refusal.sh): exit 2, the message, no output directory, no fork.
+foreach(case lockstep_scenario scenario_time_scale time_scale_option mode_option bad_fleet
+             simulate_without_fleet)
+  add_test(NAME cli.run.fleet_refused.${case}
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_fleet_refusal.sh $<TARGET_FILE:mocam> ${case}
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(cli.run.fleet_refused.${case} PROPERTIES LABELS cli TIMEOUT 60)
+endforeach()

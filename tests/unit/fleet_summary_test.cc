@@ -41,6 +41,9 @@ TEST(FleetSummaryTest, OneLinePerScenarioRobotThenTheHosts) {
   EXPECT_EQ(AwaitedPoses(fleet, scenario),
             (std::vector<std::string>{"prey_a on /walker/pose", "prey_b on /mower/odom",
                                       "hunter_u on /tb3_1/odom", "hunter_h on /omni/pose"}));
+  // In the scenario's order, not the file's.
+  EXPECT_EQ(NonSimRobotIds(fleet, scenario),
+            (std::vector<std::string>{"prey_a", "prey_b", "hunter_u", "hunter_h"}));
 }
 
 TEST(FleetSummaryTest, AnEmptyFleetIsAllSim) {
@@ -52,6 +55,7 @@ TEST(FleetSummaryTest, AnEmptyFleetIsAllSim) {
             "  prey: sim (simulated inside its agent)\n"
             "  hunter: sim (simulated inside its agent)\n");
   EXPECT_TRUE(AwaitedPoses(fleet, scenario).empty());
+  EXPECT_TRUE(NonSimRobotIds(fleet, scenario).empty());
 }
 
 TEST(FleetSummaryTest, RosTypeNames) {

@@ -730,6 +730,102 @@ TEST(RunPlanTest, ChoosesTheDomainFromOptionEnvironmentOrPid) {
   EXPECT_NE(next.domain_id, c.domain_id);
 }
 
+TEST(RunPlanTest, RosDomainIdCountsAfterMocamDomainId) {
+  auto env = [](std::optional<std::string> mocam, std::optional<std::string> ros) {
+    return [mocam, ros](const char* name) -> std::optional<std::string> {
+      if (std::string(name) == "MOCAM_DOMAIN_ID") return mocam;
+      if (std::string(name) == "ROS_DOMAIN_ID") return ros;
+      return std::nullopt;
+    };
+  };
+  const auto none = [](int) { return false; };
+  // Every combination of option, MOCAM_DOMAIN_ID, ROS_DOMAIN_ID, with and without real robots.
+  for (const bool robots : {false, true}) {
+    SCOPED_TRACE(robots ? "real robots" : "no real robots");
+    EXPECT_EQ(ChooseDomain(5, env("9", "17"), 1, none, robots).origin, "--domain");
+    EXPECT_EQ(ChooseDomain(5, env("9", "17"), 1, none, robots).domain_id, 5);
+    EXPECT_EQ(ChooseDomain(std::nullopt, env("9", "17"), 1, none, robots).domain_id, 9);
+    EXPECT_EQ(ChooseDomain(std::nullopt, env("", "17"), 1, none, robots).domain_id, 17);
+    const DomainChoice ros = ChooseDomain(std::nullopt, env(std::nullopt, "17"), 1, none, robots);
+    EXPECT_EQ(ros.domain_id, 17);
+    EXPECT_EQ(ros.origin, "ROS_DOMAIN_ID");
+    EXPECT_EQ(ChooseDomain(std::nullopt, env(std::nullopt, "0"), 1, none, robots).domain_id, 0);
+    for (const char* bad : {"x", "-1", "233", " 3"}) {
+      EXPECT_THROW(ChooseDomain(std::nullopt, env(std::nullopt, bad), 1, none, robots),
+                   LaunchConfigError)
+          << bad;
+      // A good MOCAM_DOMAIN_ID wins; the ROS 2 variable is not read then.
+      EXPECT_EQ(ChooseDomain(std::nullopt, env("9", bad), 1, none, robots).domain_id, 9) << bad;
+    }
+    try {
+      ChooseDomain(std::nullopt, env(std::nullopt, "abc"), 1, none, robots);
+    } catch (const LaunchConfigError& e) {
+      EXPECT_EQ(std::string(e.what()),
+                "ROS_DOMAIN_ID=\"abc\": the DDS domain id must be an integer in [0, 232]");
+    }
+  }
+  // Neither variable: real robots are on the ROS 2 default domain; otherwise a derived one.
+  const DomainChoice robots = ChooseDomain(std::nullopt, env("", ""), 1234, none, true);
+  EXPECT_EQ(robots.domain_id, 0);
+  EXPECT_EQ(robots.origin, "the ROS 2 default");
+  // Even if this host has a participant on domain 0: that is where the robots are.
+  EXPECT_EQ(ChooseDomain(
+                std::nullopt, env(std::nullopt, std::nullopt), 1, [](int) { return true; }, true)
+                .domain_id,
+            0);
+  EXPECT_EQ(
+      ChooseDomain(std::nullopt, env(std::nullopt, std::nullopt), 1234, none, false).domain_id,
+      134);
+  EXPECT_EQ(ChooseDomain(std::nullopt, env(std::nullopt, std::nullopt), 1234, none).domain_id, 134);
+}
+
+TEST(RunPlanTest, AFleetGoesToEveryAgentAndStandInsStartBeforeTheAgents) {
+  RunPlanOptions o;
+  o.executable = "/proc/self/exe";
+  o.argv0 = "/usr/bin/mocam";
+  o.scenario_file = "/s/paper.yaml";
+  o.out_dir = "/runs/a";
+  o.domain_id = 0;
+  o.mode = "realtime";
+  o.profile = "local";
+  o.log_level = "debug";
+  o.fleet_file = "/f/paper.fleet.yaml";
+  o.simulated_robot_ids = {"hunter"};
+  const std::vector<ChildSpec> plan = BuildRunPlan(o, {"prey", "hunter"});
+  ASSERT_EQ(plan.size(), 5U);
+  using Args = std::vector<std::string>;
+  using Env = std::vector<std::pair<std::string, std::string>>;
+  EXPECT_EQ(plan[0].name, "recorder");
+  EXPECT_EQ(plan[1].name, "robot hunter");
+  EXPECT_EQ(plan[1].program, "/proc/self/exe");
+  // The stand-in's command line is the one a user types; domain and profile in its environment.
+  EXPECT_EQ(plan[1].argv,
+            (Args{"/usr/bin/mocam", "robot", "--id", "hunter", "--fleet", "/f/paper.fleet.yaml"}));
+  EXPECT_EQ(
+      plan[1].env,
+      (Env{{"MOCAM_LOG_PREFIX", "0"}, {"MOCAM_DOMAIN_ID", "0"}, {"MOCAM_DDS_PROFILE", "local"}}));
+  EXPECT_EQ(plan[2].name, "agent prey");
+  EXPECT_EQ(plan[2].argv,
+            (Args{"/usr/bin/mocam", "agent", "--id", "prey", "--fleet", "/f/paper.fleet.yaml",
+                  "--domain", "0", "--profile", "local", "--log-level", "debug"}));
+  EXPECT_EQ(plan[3].name, "agent hunter");
+  EXPECT_EQ(plan[3].argv,
+            (Args{"/usr/bin/mocam", "agent", "--id", "hunter", "--fleet", "/f/paper.fleet.yaml",
+                  "--domain", "0", "--profile", "local", "--log-level", "debug"}));
+  EXPECT_EQ(plan[4].name, "coordinator");
+  EXPECT_EQ(std::count(plan[4].argv.begin(), plan[4].argv.end(), "--fleet"), 0);
+
+  // Without a profile the stand-in gets none; without stand-ins only the agents change.
+  o.profile.clear();
+  EXPECT_EQ(BuildRunPlan(o, {"hunter"})[1].env,
+            (Env{{"MOCAM_LOG_PREFIX", "0"}, {"MOCAM_DOMAIN_ID", "0"}}));
+  o.simulated_robot_ids.clear();
+  const std::vector<ChildSpec> real = BuildRunPlan(o, {"prey", "hunter"});
+  ASSERT_EQ(real.size(), 4U);
+  EXPECT_EQ(real[1].name, "agent prey");
+  EXPECT_EQ(real[2].name, "agent hunter");
+}
+
 TEST(RunPlanTest, DefaultTimeoutIsGenerous) {
   // Real time: 200 s at time scale 2 runs in 100 s of wall clock.
   EXPECT_DOUBLE_EQ(DefaultTimeoutSeconds("realtime", 200.0, 0.01, 2.0, 2),
