@@ -1,11 +1,18 @@
 #!/usr/bin/env bash
 # Runs a scenario with its processes placed on the hosts of a network-namespace test bed
 # (testbed.sh): the coordinator, the recorder and each robot's agent on the host the placement
-# file names, discovering each other across the hosts' switch. Root only. docs/TESTBED.md.
+# or fleet file names, discovering each other across the hosts' switch. Root only.
+# docs/TESTBED.md.
 #
-#   run_across.sh SCENARIO --placement FILE --out DIR [options] [-- coordinator options...]
+#   run_across.sh SCENARIO (--placement FILE | --fleet FILE [--simulate-robots]) --out DIR
+#                 [options] [-- coordinator options...]
 #
 #   --placement FILE   which host runs what (format below)
+#   --fleet FILE       a fleet file (docs/ROBOTS.md) instead: the hosts of its coordinator,
+#                      recorder, discovery_server and robots (`mocam fleet hosts`; each one
+#                      needed); every agent gets --fleet FILE
+#   --simulate-robots  with --fleet: a stand-in `mocam robot --id X --fleet FILE` on the host
+#                      of each ros2 or observed robot, started before the agents
 #   --out DIR          trace.csv, summary.json, scenario.yaml and figures, as `mocam run`
 #                      writes them; DIR/logs/ holds every process's output and DIR/testbed.env
 #                      the figures of the run (ready time, durations, statuses)
@@ -40,12 +47,14 @@ die() { echo "run_across: $*" >&2; exit 2; }
 say() { echo "[run_across] $*"; }
 
 # --- command line ------------------------------------------------------------------------------
-scenario="" placement="" out="" discovery=multicast mode=from-scenario hosts="" tag=""
+scenario="" placement="" fleet="" simulate_robots=0 out="" discovery=multicast mode=from-scenario hosts="" tag=""
 domain=${MOCAM_DOMAIN_ID:-0} timeout=600 plot=1
 coordinator_args=()
 while (($#)); do
   case $1 in
     --placement) placement=${2:?--placement needs a file}; shift 2 ;;
+    --fleet) fleet=${2:?--fleet needs a file}; shift 2 ;;
+    --simulate-robots) simulate_robots=1; shift ;;
     --out) out=${2:?--out needs a directory}; shift 2 ;;
     --discovery) discovery=${2:?--discovery needs multicast, peers or server}; shift 2 ;;
     --mode) mode=${2:?--mode needs a value}; shift 2 ;;
@@ -55,13 +64,15 @@ while (($#)); do
     --tag) tag=${2:?--tag needs a value}; shift 2 ;;
     --no-plot) plot=0; shift ;;
     --) shift; coordinator_args=("$@"); break ;;
-    -h | --help) sed -n '2,31p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h | --help) sed -n '2,39p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     -*) die "unknown option '$1' (--help)" ;;
     *) [[ -z $scenario ]] || die "one scenario only ('$scenario', then '$1')"; scenario=$1; shift ;;
   esac
 done
 [[ -n $scenario ]] || die "no scenario file (--help)"
-[[ -n $placement ]] || die "no --placement file"
+[[ -n $placement || -n $fleet ]] || die "no --placement or --fleet file"
+[[ -z $placement || -z $fleet ]] || die "--placement or --fleet, not both"
+((!simulate_robots)) || [[ -n $fleet ]] || die "--simulate-robots needs --fleet"
 [[ -n $out ]] || die "no --out directory"
 [[ -x $MOCAM ]] || die "no mocam binary: set MOCAM or put mocam on PATH"
 case $discovery in multicast | peers | server) ;; *) die "--discovery must be multicast, peers or server, not '$discovery'" ;; esac
@@ -125,11 +136,56 @@ parse_placement() {
     PLACE[discovery_server]=${PLACE[coordinator]}
   fi
 }
-parse_placement "$placement"
+
+# parse_fleet FILE: the hosts from `mocam fleet hosts` (which checks the fleet against the
+# scenario and that every process has a host), into PLACE and PLANT.
+declare -A PLANT=()  # robot id -> sim | ros2 | observed
+parse_fleet() {
+  local file=$1 lines line
+  [[ -f $file && -r $file ]] || die "fleet file '$file' cannot be read"
+  lines=$("$MOCAM" fleet hosts "$file" --scenario "$scenario" 2>&1) ||
+    die "fleet: ${lines#mocam: error: }"
+  while IFS= read -r line; do
+    if [[ $line =~ ^(coordinator|recorder|discovery_server)\ h([1-9][0-9]?)$ ]]; then
+      PLACE[${BASH_REMATCH[1]}]=h${BASH_REMATCH[2]}
+    elif [[ $line =~ ^robot\ ([A-Za-z][A-Za-z0-9_]*)\ h([1-9][0-9]?)\ (sim|ros2|observed)$ ]]; then
+      PLACE[robot:${BASH_REMATCH[1]}]=h${BASH_REMATCH[2]}
+      PLANT[${BASH_REMATCH[1]}]=${BASH_REMATCH[3]}
+    else
+      die "fleet: unexpected line from mocam fleet hosts: '$line'"
+    fi
+    ((BASH_REMATCH[2] > max_host)) && max_host=${BASH_REMATCH[2]}
+  done <<<"$lines"
+  local id
+  for id in $robots; do [[ -n ${PLACE[robot:$id]:-} ]] || die "fleet $file: robot $id has no host"; done
+  if [[ $discovery == server && -z ${PLACE[discovery_server]:-} ]]; then
+    PLACE[discovery_server]=${PLACE[coordinator]}
+  fi
+}
+stand_ins=""  # the robots whose stand-in runs (--simulate-robots)
+if [[ -n $fleet ]]; then
+  parse_fleet "$fleet"
+  fleet=$(cd "$(dirname "$fleet")" && pwd)/$(basename "$fleet")
+  ros2=""
+  for id in $robots; do [[ ${PLANT[$id]} == sim ]] || ros2+=" $id"; done
+  if [[ -n $ros2 ]]; then
+    # A ROS 2 robot moves in wall-clock time (the fleet check saw the scenario's run block).
+    [[ $mode != lockstep ]] || die "--mode lockstep: ros2 or observed robots ($ros2 ) run in real time"
+    for ((i = 0; i < ${#coordinator_args[@]}; i++)); do
+      if [[ ${coordinator_args[i]} == --time-scale ]]; then
+        [[ ${coordinator_args[i + 1]:-} =~ ^1(\.0*)?$ ]] ||
+          die "--time-scale ${coordinator_args[i + 1]:-}: ros2 or observed robots ($ros2 ) run at time scale 1"
+      fi
+    done
+    ((simulate_robots)) && stand_ins=$ros2
+  fi
+else
+  parse_placement "$placement"
+fi
 if [[ -z $hosts ]]; then
   hosts=$max_host
 elif ((hosts < max_host)); then
-  die "--hosts $hosts, but the placement uses h$max_host"
+  die "--hosts $hosts, but the ${fleet:+fleet}${placement:+placement} uses h$max_host"
 fi
 
 # --- the run -----------------------------------------------------------------------------------
@@ -283,8 +339,14 @@ plot_args=()
 start coordinator "${PLACE[coordinator]}" "$MOCAM" coordinator "$scenario" "${mode_args[@]}" \
   "${coordinator_args[@]}"
 start recorder "${PLACE[recorder]}" "$MOCAM" recorder --out "$out" "${plot_args[@]}"
+# Stand-ins before the agents: a ROS 2 robot's agent waits for its robot's first pose.
+for id in $stand_ins; do
+  start "robot_$id" "${PLACE[robot:$id]}" "$MOCAM" robot --id "$id" --fleet "$fleet"
+done
+fleet_args=()
+[[ -n $fleet ]] && fleet_args=(--fleet "$fleet")
 for id in $robots; do
-  start "agent_$id" "${PLACE[robot:$id]}" "$MOCAM" agent --id "$id"
+  start "agent_$id" "${PLACE[robot:$id]}" "$MOCAM" agent --id "$id" "${fleet_args[@]}"
 done
 
 wait_exit coordinator "$timeout"
@@ -301,6 +363,13 @@ for id in $robots; do
   wait_exit "agent_$id" 30
   ((STATUS == 0)) || failed+=" $id:$STATUS"
   AGENT_STATUS[$id]=$STATUS
+done
+# A stand-in runs until it is stopped, as a real robot would; stopped before the /dev/shm check.
+declare -A ROBOT_STATUS=()
+for id in $stand_ins; do
+  stop_group "${PID_OF[robot_$id]}" TERM
+  wait_exit "robot_$id" 10
+  ROBOT_STATUS[$id]=$STATUS
 done
 t_end=$(date +%s%N)
 
@@ -329,6 +398,7 @@ done
   echo "coordinator_status=$coordinator_status"
   echo "recorder_status=$recorder_status"
   for id in $robots; do echo "agent_status_$id=${AGENT_STATUS[$id]}"; done
+  for id in $stand_ins; do echo "robot_status_$id=${ROBOT_STATUS[$id]}"; done
   echo "shm_left='${shm_left}'"
 } >"$out/testbed.env"
 grep -E "ready check passed|done:" "$logs/coordinator.log" || true

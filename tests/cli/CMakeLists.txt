@@ -83,7 +83,7 @@ set_tests_properties(cli.validate.missing_file cli.validate.help cli.validate.no
 # Every sub-command, in `mocam --help` order (CommandSpec::order); the DDS services exist only
 # when their library is built (the same condition as in services/CMakeLists.txt). A new
 # sub-command belongs here too: cli.help.listed fails until it is.
-set(MOCAM_SUBCOMMANDS validate simulate plot run)
+set(MOCAM_SUBCOMMANDS validate fleet simulate plot run)
 if(TARGET mocam_dds)
   list(APPEND MOCAM_SUBCOMMANDS coordinator agent recorder driver)
 endif()

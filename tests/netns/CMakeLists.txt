@@ -24,8 +24,9 @@ function(mocam_netns_test name script)
   set(MOCAM_NETNS_DOMAIN ${next} PARENT_SCOPE)
 endfunction()
 
-# Needs neither root nor namespaces: a bad placement is refused before anything starts.
+# Needs neither root nor namespaces: a bad placement or fleet is refused before anything starts.
 mocam_netns_test(placement_errors placement_errors.sh)
+mocam_netns_test(fleet_errors fleet_errors.sh)
 # Discovery across three hosts; each run equals `mocam simulate` to 1e-9.
 mocam_netns_test(discovery_multicast discovery.sh multicast)
 mocam_netns_test(discovery_peers discovery.sh peers)
@@ -38,5 +39,5 @@ mocam_netns_test(fault_link_cut_lockstep link_cut.sh lockstep)
 mocam_netns_test(fault_link_cut_realtime link_cut.sh realtime --time-scale 5 --rate 50)
 set_tests_properties(netns.fault_link_cut_lockstep netns.fault_link_cut_realtime PROPERTIES
   RUN_SERIAL TRUE)
-# A bad placement starts no test bed.
-set_tests_properties(netns.placement_errors PROPERTIES RESOURCE_LOCK "")
+# A bad placement or fleet starts no test bed.
+set_tests_properties(netns.placement_errors netns.fleet_errors PROPERTIES RESOURCE_LOCK "")
