@@ -193,6 +193,9 @@ int RunRun(const RunArgs& a) {
   settings.children = launcher::BuildRunPlan(plan, robot_ids);
   settings.main_child = launcher::kCoordinatorName;
   settings.outputs_child = launcher::kRecorderName;
+  for (const std::string& id : plan.simulated_robot_ids) {
+    settings.stopped_at_end.push_back(launcher::RobotName(id));
+  }
   settings.grace = Milliseconds(a.grace_s);
   settings.timeout = Milliseconds(timeout_s);
   settings.domain_id = domain.domain_id;

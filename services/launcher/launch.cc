@@ -92,8 +92,17 @@ void Supervise(const LaunchSettings& settings, LaunchConsole& console, ProcessSu
     return;
   }
   // The main child has ended: the others normally follow within moments.
+  const auto others_running = [&] {
+    for (const ChildSpec& spec : settings.children) {
+      const bool stopped_at_end =
+          std::find(settings.stopped_at_end.begin(), settings.stopped_at_end.end(), spec.name) !=
+          settings.stopped_at_end.end();
+      if (!stopped_at_end && sup.IsRunning(spec.name)) return true;
+    }
+    return false;
+  };
   const bool all_ended =
-      run_until([&] { return !sup.AnyRunning() || sup.received_signal().has_value(); },
+      run_until([&] { return !others_running() || sup.received_signal().has_value(); },
                 Clock::now() + settings.grace);
   if (sup.received_signal()) {
     on_signal();
@@ -101,6 +110,8 @@ void Supervise(const LaunchSettings& settings, LaunchConsole& console, ProcessSu
     console.Message(Join(RunningNames(sup)) + " still running " + Seconds(settings.grace) +
                     " after the " + main + " ended; stopping them");
     sup.TerminateAll();
+  } else if (sup.AnyRunning()) {
+    sup.TerminateAll();  // the stand-ins only: their expected end
   }
 }
 

@@ -33,6 +33,10 @@ struct LaunchSettings {
   std::string main_child = "coordinator";
   /// If set, a main-child 0 becomes kLaunchFailed unless this child also exits 0.
   std::string outputs_child = "recorder";
+  /// Children that run until they are stopped (the stand-in robots of --simulate-robots): once
+  /// the main child and every other child have ended, they get SIGTERM at once, as a real
+  /// robot's driver would be switched off, instead of the grace period and a warning.
+  std::vector<std::string> stopped_at_end;
   /// How long the others may take to end by themselves after the main child ended, and how
   /// long a child gets between SIGTERM and SIGKILL.
   std::chrono::milliseconds grace{5000};

@@ -31,6 +31,8 @@ mocam_netns_test(fleet_errors fleet_errors.sh)
 mocam_netns_test(discovery_multicast discovery.sh multicast)
 mocam_netns_test(discovery_peers discovery.sh peers)
 mocam_netns_test(discovery_server discovery.sh server)
+# A mixed team from a fleet file across hosts: a ROS 2 hunter behind its stand-in robot on h3.
+mocam_netns_test(fleet_unicycle_hunter fleet_run.sh)
 # Interrupted and failing runs leave no namespace, link, process or state behind.
 mocam_netns_test(teardown teardown.sh)
 # Faults across hosts (docs/RELIABILITY.md): hunter's host (h3) loses its link

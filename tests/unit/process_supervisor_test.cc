@@ -512,6 +512,34 @@ TEST_F(LaunchTest, StopsTheOthersAGracePeriodAfterTheCoordinator) {
   EXPECT_NE(err_.Read().find("agent stuck still running"), std::string::npos);
 }
 
+TEST_F(LaunchTest, StandInsAreStoppedOnceEveryOtherProcessHasEnded) {
+  LaunchSettings settings;
+  settings.children = {Sh("robot r", "trap 'exit 0' TERM; while :; do sleep 0.1; done"),
+                       Sh("agent a", "sleep 0.5; exit 0"), Sh("coordinator", "exit 0")};
+  settings.stopped_at_end = {"robot r"};
+  settings.grace = 10s;
+  settings.timeout = 20s;
+  settings.shm_dir = shm_dir_;
+  LaunchConsole::Options console_options;
+  console_options.out_fd = out_.fd();
+  console_options.err_fd = err_.fd();
+  console_options.tty = false;
+  LaunchConsole console(console_options);
+  const Clock::time_point t0 = Clock::now();
+  const LaunchResult r = Launch(settings, console);
+  // Well before the grace period: stopped as soon as the agent had ended, not after 10 s.
+  EXPECT_LT(Clock::now() - t0, 5s);
+  EXPECT_EQ(r.exit_code, 0);
+  const ChildStatus& robot = Find(r, "robot r");
+  EXPECT_TRUE(robot.sent_sigterm);
+  EXPECT_FALSE(robot.sent_sigkill);
+  EXPECT_TRUE(robot.exited);
+  EXPECT_EQ(robot.exit_code, 0);
+  // The agent ended by itself, after the coordinator: the stand-in waited for it.
+  EXPECT_FALSE(Find(r, "agent a").sent_sigterm);
+  EXPECT_EQ(err_.Read().find("still running"), std::string::npos) << err_.Read();
+}
+
 TEST_F(LaunchTest, AFailedRecorderTurnsSuccessIntoFailure) {
   const LaunchResult r = Run({Sh("recorder", "exit 1"), Sh("coordinator", "exit 0")});
   EXPECT_EQ(r.exit_code, kLaunchFailed);
