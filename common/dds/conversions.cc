@@ -291,6 +291,14 @@ ScenarioAndRun FromMessage(const msg::Scenario& m) {
   return out;
 }
 
+core::Scenario ScenarioAsRun(const ScenarioAndRun& run) {
+  core::Scenario as_run = run.scenario;
+  as_run.run.mode =
+      run.run.mode == RunMode::kRealtime ? core::RunMode::kRealtime : core::RunMode::kLockstep;
+  as_run.run.time_scale = run.run.time_scale;
+  return as_run;
+}
+
 msg::RobotState ToMessage(const RobotStateSample& s) {
   msg::RobotState m;
   m.robot_id(Bounded<64>(s.robot_id, "robot_id"));

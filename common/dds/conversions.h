@@ -40,6 +40,10 @@ struct ScenarioAndRun {
 /// publishing; a receiver may run ValidateScenario again).
 ScenarioAndRun FromMessage(const msg::Scenario& message);
 
+/// The scenario with its `run` block as the run goes (mode and time scale from `run.run`, which
+/// the coordinator's command line may have set): what a fleet file is checked against.
+core::Scenario ScenarioAsRun(const ScenarioAndRun& run);
+
 /// Throws ConversionError if robot_id or reason exceed their bounds (64, 128 characters).
 msg::RobotState ToMessage(const RobotStateSample& sample);
 /// Copies every field; an out-of-range role or health value is kept (the filter rejects it).

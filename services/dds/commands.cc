@@ -34,6 +34,9 @@ int Guarded(const char* role, const std::string& id, const std::string& level,
 std::function<int()> SetupCoordinator(CLI::App& app) {
   auto o = std::make_shared<services::CoordinatorOptions>();
   app.add_option("FILE", o->scenario_file, "scenario file (YAML)")->required();
+  app.add_option("--fleet", o->fleet_file,
+                 "fleet file (docs/ROBOTS.md): checked against the run; its observed shadowees "
+                 "are announced to every process");
   app.add_option("--mode", o->mode,
                  "lockstep or realtime (default: the scenario's run.mode, else lockstep)")
       ->check(CLI::IsMember({"lockstep", "realtime"}));

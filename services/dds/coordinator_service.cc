@@ -13,6 +13,7 @@
 #include "common/dds/identity.h"
 #include "common/dds/qos.h"
 #include "common/dds/topics.h"
+#include "common/runtime/fleet.h"
 #include "common/runtime/run_supervisor.h"
 #include "services/dds/admission_report.h"
 #include "services/dds/control_readers.h"
@@ -348,6 +349,11 @@ int RunCoordinator(const CoordinatorOptions& options) {
   dds::ScenarioAndRun run;
   run.scenario = core::LoadScenarioFile(options.scenario_file);  // ScenarioError → exit 2
   run.run = MakeRunSettings(options, run.scenario);
+  if (!options.fleet_file.empty()) {
+    const runtime::Fleet fleet = runtime::LoadFleetFile(options.fleet_file);  // → exit 2
+    runtime::ValidateFleetAgainst(fleet, dds::ScenarioAsRun(run));
+    runtime::ApplyFleet(fleet, &run.scenario);
+  }
   InstallStopSignals();
   auto participant =
       MakeParticipant(options.dds, dds::ParticipantName({dds::ProcessRole::kCoordinator, "", ""}));

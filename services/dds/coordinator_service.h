@@ -18,6 +18,9 @@ namespace mocam::services {
 
 struct CoordinatorOptions {
   std::string scenario_file;
+  /// A fleet file (docs/ROBOTS.md): checked against the run; its observed shadowees are marked
+  /// so in the published scenario (runtime::ApplyFleet). Empty: every robot simulated.
+  std::string fleet_file;
   DdsCliOptions dds;
   // Unset: the scenario's `run` block (core::RunOptions) decides.
   std::optional<std::string> mode;         ///< lockstep | realtime

@@ -103,6 +103,7 @@ std::vector<ChildSpec> BuildRunPlan(const RunPlanOptions& o,
     plan.push_back(role(AgentName(id), agent));
   }
   std::vector<std::string> coordinator = {"coordinator", o.scenario_file, "--mode", o.mode};
+  if (!o.fleet_file.empty()) coordinator.insert(coordinator.end(), {"--fleet", o.fleet_file});
   if (o.rate_hz) coordinator.insert(coordinator.end(), {"--rate", FormatDouble(*o.rate_hz)});
   if (o.time_scale) {
     coordinator.insert(coordinator.end(), {"--time-scale", FormatDouble(*o.time_scale)});

@@ -72,7 +72,8 @@ struct RunPlanOptions {
   std::optional<double> ready_timeout_s;
   /// Every process's --log-level; passed only when set (their own default is info).
   std::optional<std::string> log_level;
-  /// The fleet file (docs/ROBOTS.md) every agent and every stand-in robot reads; empty: none.
+  /// The fleet file (docs/ROBOTS.md) the coordinator, every agent and every stand-in robot
+  /// read; empty: none.
   std::string fleet_file;
   /// The robots whose stand-in `mocam robot` runs in place of the ROS 2 robot
   /// (`mocam run --simulate-robots`); needs `fleet_file`.
@@ -84,7 +85,7 @@ struct RunPlanOptions {
 ///   mocam recorder --out DIR --domain N [--profile P] [--log-level L]
 ///   mocam robot --id ROBOT --fleet FLEET
 ///   mocam agent --id ROBOT [--fleet FLEET] --domain N [--profile P] [--log-level L]
-///   mocam coordinator FILE --domain N --mode M [--rate HZ] [--time-scale X]
+///   mocam coordinator FILE --mode M [--fleet FLEET] --domain N [--rate HZ] [--time-scale X]
 ///                     [--stale-timeout-ms MS] [--profile P] [--log-level L]
 /// Each with MOCAM_LOG_PREFIX=0 in its environment: the launcher prefixes their lines with
 /// "[name] " itself, so they leave out their own "[role/id] " (common/log/log.h). A stand-in
