@@ -29,7 +29,7 @@ template <>
 struct MessageTraits<msg::ProcessStatus> {
   using PubSubType = msg::ProcessStatusPubSubType;
 };
-// The robot driver seam: ROS 2's own messages (idl/mocam.idl).
+// ROS 2 robots: ROS 2's own messages (idl/mocam.idl).
 template <>
 struct MessageTraits<geometry_msgs::msg::Twist> {
   using PubSubType = geometry_msgs::msg::TwistPubSubType;
@@ -37,6 +37,14 @@ struct MessageTraits<geometry_msgs::msg::Twist> {
 template <>
 struct MessageTraits<geometry_msgs::msg::PoseStamped> {
   using PubSubType = geometry_msgs::msg::PoseStampedPubSubType;
+};
+template <>
+struct MessageTraits<geometry_msgs::msg::TwistStamped> {
+  using PubSubType = geometry_msgs::msg::TwistStampedPubSubType;
+};
+template <>
+struct MessageTraits<nav_msgs::msg::Odometry> {
+  using PubSubType = nav_msgs::msg::OdometryPubSubType;
 };
 
 /// A generated PubSubType whose getKey may be called from several threads at once.

@@ -5,8 +5,8 @@
 /// command from (6) and hands it to its Plant; the Plant reports the measured position. The
 /// simulated plants integrate the command exactly (a point mass; a unicycle with its (v, ω) held
 /// over the period, docs/MATH.md F); a real robot's plant forwards the command to
-/// the robot's driver (velocity in, measured pose out) without any change to the control code
-/// (services::DriverPlant over DDS; docs/DDS.md, "Robot drivers"). A plant whose measurement is
+/// the robot over ROS 2 topics (velocity in, measured pose out) without any change to the control
+/// code (services::Ros2Plant over DDS; docs/DDS.md, "Robot drivers"). A plant whose measurement is
 /// missing or too old is not Fresh: the agent then holds still, as for a stale peer.
 
 #include <cmath>
@@ -34,6 +34,9 @@ class Plant {
   /// True if Position() is a current measurement. Otherwise false, with `why` (if not null) set
   /// to a short reason naming what is missing or how old it is (published as the hold reason).
   virtual bool Fresh(std::string* why) const = 0;
+  /// A robot mocam does not command (`plant: observed`, a shadowee moving on its own): the
+  /// velocity it is measured to move at, m/s, world. nullopt (the default) for a commanded robot.
+  virtual std::optional<Vec2> ObservedVelocity() const { return std::nullopt; }
 };
 
 /// A point mass that moves exactly as commanded: z ← z + v dt (exact for a constant command).
@@ -86,10 +89,10 @@ class SimulatedUnicycle final : public Plant {
   core::UnicycleCommand command_;
 };
 
-/// The freshness rule of a measured plant (services::DriverPlant): a measurement `age_s` old
+/// The freshness rule of a measured plant (services::Ros2Plant): a measurement `age_s` old
 /// (wall clock; nullopt: none received yet) is fresh if age_s ≤ `timeout_s`. If not, and `why`
-/// is not null, `*why` says so about `what` ("pose from the driver of prey"): "no pose from
-/// the driver of prey", or "pose from the driver of prey is 812 ms old (timeout 500 ms)".
+/// is not null, `*why` says so about `what` ("pose of prey on /prey/odom"): "no pose of prey on
+/// /prey/odom", or "pose of prey on /prey/odom is 812 ms old (timeout 500 ms)".
 inline bool MeasurementFresh(std::optional<double> age_s, double timeout_s, const std::string& what,
                              std::string* why) {
   if (age_s && *age_s <= timeout_s) return true;

@@ -61,6 +61,14 @@ RealtimeAgent::Tick RealtimeAgent::Step(
     tick.holding = true;
     tick.reason = plant_why.empty() ? "the plant's position is not fresh" : plant_why;
   }
+  if (const std::optional<Vec2> observed = plant_->ObservedVelocity()) {
+    // A robot mocam does not command moves on its own: its state is the measured one, and its
+    // input (ṗ = u of (1)) the velocity it was measured to move at; nothing is computed for it.
+    last_input_ = last_velocity_ = tick.holding ? Vec2::Zero() : *observed;
+    tick.sample = Current(t_s);
+    ++step_;
+    return tick;
+  }
   for (int peer : peers_) {
     if (tick.holding) break;
     const std::optional<PeerState> state = latest(peer);

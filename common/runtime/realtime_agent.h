@@ -4,7 +4,9 @@
 /// One robot's control period in a real-time run: each agent runs at its own rate on the
 /// freshest admitted states of the robots it needs (docs/MATH.md C), commands its Plant, and holds
 /// still (zero velocity) while a needed state is missing or stale, or while its Plant's own
-/// measured position is not Fresh (a robot driver whose pose is missing or stale).
+/// measured position is not Fresh (a ROS 2 robot whose pose is missing or stale). An observed
+/// robot (Plant::ObservedVelocity, a shadowee mocam does not command) is not controlled: its
+/// sample is its measured position with its measured velocity, zero while its pose is stale.
 ///
 /// A shadower keeps to its camouflage constraint line in the bearing form of docs/MATH.md C: its
 /// new angle is the bearing from f_j of its shadowee's latest position, extrapolated with the

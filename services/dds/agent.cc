@@ -14,7 +14,7 @@ using Clock = std::chrono::steady_clock;
 using std::chrono::milliseconds;
 
 Agent::Agent(const std::shared_ptr<dds::Participant>& participant, dds::ScenarioAndRun run,
-             int robot, StatusWriter* status, Inbox* inbox, PlantKind plant)
+             int robot, StatusWriter* status, Inbox* inbox, const runtime::FleetRobot& embodiment)
     : run_(std::move(run)),
       scenario_(run_.scenario),
       robot_(robot),
@@ -49,11 +49,15 @@ Agent::Agent(const std::shared_ptr<dds::Participant>& participant, dds::Scenario
   };
   resume_reader_ = std::make_unique<dds::Reader<msg::RobotState>>(
       participant, dds::RobotResumeTopic(id_), dds::ResumeQos().reader, std::move(resume));
-  if (plant == PlantKind::kDriver) {  // before READY, so the driver's pose is there at START
+  if (embodiment.plant != runtime::PlantType::kSim) {  // before READY: the pose is there at START
+    const core::StateVector x0 = core::InitialState(scenario_);
     std::vector<core::Vec2> z;
-    core::RobotPositions(scenario_, core::InitialState(scenario_), &z);
-    driver_plant_ = std::make_unique<DriverPlant>(participant, id_, z[core::Idx(robot)],
-                                                  run_.run.time_scale, run_.run.stale_timeout);
+    core::RobotPositions(scenario_, x0, &z);
+    const core::StateLayout& layout = L_.layout();
+    const double psi0 = layout.is_unicycle(robot) ? x0[layout.heading(robot)] : 0.0;
+    ros2_plant_ =
+        std::make_unique<Ros2Plant>(participant, id_, embodiment, core::BodyOf(scenario_, robot),
+                                    z[core::Idx(robot)], psi0, run_.run.stale_timeout);
   }
 }
 
@@ -262,13 +266,10 @@ int Agent::RunRealtime() {
   } else {
     simulated = std::make_unique<runtime::SimulatedPlant>(z0);
   }
-  // With a driver plant, a pose that is missing or stale makes the agent hold (Plant::Fresh).
+  // With a ROS 2 plant, a pose that is missing or stale makes the agent hold (Plant::Fresh).
   runtime::Plant* plant =
-      driver_plant_ ? static_cast<runtime::Plant*>(driver_plant_.get()) : simulated.get();
-  if (driver_plant_) {
-    Log("plant: the driver of " + id_ + " on " + dds::RobotCmdVelTopic(id_) + " and " +
-        dds::RobotPoseTopic(id_));
-  }
+      ros2_plant_ ? static_cast<runtime::Plant*>(ros2_plant_.get()) : simulated.get();
+  if (ros2_plant_) Log(ros2_plant_->Describe());
   const double stale_s = std::chrono::duration<double>(run_.run.stale_timeout).count();
   runtime::RealtimeAgent agent(L_, robot_, plant, stale_s, run_.run.time_scale);
   std::unique_lock<std::mutex> lock(mutex_);
@@ -305,6 +306,9 @@ int Agent::RunRealtime() {
                        tick.sample.step, Rejected());
     }
   }
+  // The run is over (DONE, STOP, or a stop signal): the robot stops now, not when its own
+  // command timeout notices that commands stopped (the plant sends zero again when destroyed).
+  if (ros2_plant_) ros2_plant_->Stop();
   Log("control periods " + std::to_string(clock.periods()) + ", missed " +
       std::to_string(clock.missed()));
   return StopRequested() ? 1 : exit_status_;

@@ -18,14 +18,15 @@
 #include "common/dds/conversions.h"
 #include "common/dds/qos.h"
 #include "common/log/log.h"
+#include "common/runtime/fleet.h"
 #include "common/runtime/lockstep_session.h"
 #include "common/runtime/start_gate.h"
 #include "services/dds/admission_report.h"
 #include "services/dds/agent_service.h"
 #include "services/dds/control_readers.h"
-#include "services/dds/driver_plant.h"
 #include "services/dds/inbox.h"
 #include "services/dds/participant_factory.h"
+#include "services/dds/ros2_plant.h"
 #include "services/dds/signals_and_log.h"
 #include "services/dds/state_readers.h"
 #include "services/dds/state_writer.h"
@@ -39,8 +40,10 @@ namespace mocam::services {
 /// policies they feed (runtime::StartGate, LockstepSession, RealtimeAgent, ControlPeriods).
 class Agent {
  public:
+  /// `embodiment`: how the robot is embodied (its fleet entry; `plant: sim` simulates it here,
+  /// ros2 and observed make a Ros2Plant before READY, so that its pose is there at START).
   Agent(const std::shared_ptr<dds::Participant>& participant, dds::ScenarioAndRun run, int robot,
-        StatusWriter* status, Inbox* inbox, PlantKind plant);
+        StatusWriter* status, Inbox* inbox, const runtime::FleetRobot& embodiment);
 
   /// The readers go first: their callbacks use everything else. (Not under mutex_: ~Reader
   /// waits for running callbacks, which may wait for mutex_.)
@@ -125,7 +128,7 @@ class Agent {
   const std::string recorder_name_;
   std::unique_ptr<dds::Reader<msg::RobotState>> resume_reader_;
   std::optional<runtime::RobotSample> resume_;  // set when rejoining a run under way
-  std::unique_ptr<DriverPlant> driver_plant_;   // --plant driver (real time), else null
+  std::unique_ptr<Ros2Plant> ros2_plant_;       // plant ros2 or observed (real time), else null
   std::map<int, Latest> latest_;  ///< real time: the newest admitted state of each peer
   int exit_status_ = 1;
   std::uint64_t failed_writes_ = 0;

@@ -1,5 +1,9 @@
 #include "services/dds/agent_service.h"
 
+#include <sstream>
+
+#include "common/core/robot_ids.h"
+#include "common/core/scenario_validation.h"
 #include "common/dds/identity.h"
 #include "services/dds/agent.h"
 
@@ -7,8 +11,42 @@ namespace mocam::services {
 
 using Clock = std::chrono::steady_clock;
 
+std::string PlantRefusal(const runtime::FleetRobot& robot, const dds::ScenarioAndRun& run,
+                         int index, const std::string& how) {
+  if (robot.plant == runtime::PlantType::kSim) return "";
+  const std::string& id = core::RobotId(run.scenario, index);
+  const std::string plant = robot.plant == runtime::PlantType::kRos2 ? "ros2" : "observed";
+  if (run.run.mode == dds::RunMode::kLockstep) {
+    // A lock-step agent integrates its own state exactly, stage by stage; a robot moves on its
+    // own clock and cannot be stepped.
+    return how + ": robot " + id + " is plant " + plant +
+           ", which needs a real-time run; scenario " + run.scenario.name +
+           " runs lock-step (coordinator --mode realtime)";
+  }
+  if (run.run.time_scale != 1.0) {
+    // A time scale would multiply a real robot's velocity; the commands a robot receives are
+    // m/s of wall clock, within its limits only at time scale 1.
+    std::ostringstream out;
+    out << how << ": robot " << id << " is plant " << plant << ", which needs time scale 1; run "
+        << run.run.run_id << " of scenario " << run.scenario.name << " has time scale "
+        << run.run.time_scale << " (coordinator --time-scale 1)";
+    return out.str();
+  }
+  return "";
+}
+
 int RunAgent(const AgentOptions& options) {
   InstallStopSignals();
+  // The fleet file is read before joining DDS: a bad file exits 2 at once.
+  std::optional<runtime::Fleet> fleet;
+  if (!options.fleet_file.empty()) {
+    try {
+      fleet = runtime::LoadFleetFile(options.fleet_file);
+    } catch (const core::ScenarioError& e) {
+      LogError(e.what());
+      return 2;
+    }
+  }
   auto participant = MakeParticipant(options.dds, dds::AgentParticipantName(options.robot_id));
   Inbox inbox;
   StatusWriter status(participant, dds::ProcessRole::kAgent, options.robot_id);
@@ -38,24 +76,36 @@ int RunAgent(const AgentOptions& options) {
   }
   Log("scenario " + run->scenario.name + ", run " + std::to_string(run->run.run_id) + ": " +
       (robot < run->scenario.num_shadowees() ? "shadowee" : "shadower"));
-  if (options.plant == PlantKind::kDriver && run->run.mode == dds::RunMode::kLockstep) {
-    // A lock-step agent integrates its own state exactly, stage by stage; a robot moves on its
-    // own clock and cannot be stepped: a driver plant takes part in real-time runs only.
-    const std::string why = "--plant driver needs a real-time run; scenario " + run->scenario.name +
-                            " runs lock-step (coordinator --mode realtime)";
-    status.Publish(msg::PROCESS_FAILED, why);
-    LogError(why);
-    return 2;
+  runtime::FleetRobot embodiment;
+  std::string how = "--plant sim";
+  if (fleet) {
+    try {
+      runtime::ValidateFleetAgainst(*fleet, run->scenario);
+    } catch (const core::ScenarioError& e) {
+      status.Publish(msg::PROCESS_FAILED, "fleet file does not fit the scenario");
+      LogError(std::string("fleet file against scenario ") + run->scenario.name + ": " + e.what());
+      return 2;
+    }
+    embodiment = fleet->Robot(options.robot_id);
+    how = "fleet file " + options.fleet_file;
+  } else if (options.plant == PlantKind::kDriver) {
+    embodiment = runtime::DefaultRos2Robot(options.robot_id);
+    how = "--plant driver";
+    if (core::BodyOf(run->scenario, robot).kinematics == core::Kinematics::kUnicycle) {
+      // DefaultRos2Robot's interface is a world-frame Twist, which a differential drive cannot
+      // follow; a body-frame interface is declared in a fleet file.
+      const std::string why = "--plant driver: robot " + options.robot_id +
+                              " is a unicycle (kinematics: unicycle), and --plant driver commands "
+                              "a world-frame velocity (Twist on /mocam/robot/" +
+                              options.robot_id +
+                              "/cmd_vel); give it a body-frame command interface in a fleet "
+                              "file (--fleet FILE, docs/ROBOTS.md), or run it with --plant sim";
+      status.Publish(msg::PROCESS_FAILED, why);
+      LogError(why);
+      return 2;
+    }
   }
-  if (options.plant == PlantKind::kDriver &&
-      core::BodyOf(run->scenario, robot).kinematics == core::Kinematics::kUnicycle) {
-    // The driver seam carries a point mass's world velocity and position (docs/DDS.md): a
-    // differential drive's heading, forward speed and turn rate, and so its limits, are not on it.
-    const std::string why = "--plant driver: robot " + options.robot_id +
-                            " is a unicycle (kinematics: unicycle), and the driver protocol "
-                            "(cmd_vel, pose) carries only a point mass's world velocity and "
-                            "position, not its heading, forward speed and turn rate; run it with "
-                            "--plant sim";
+  if (const std::string why = PlantRefusal(embodiment, *run, robot, how); !why.empty()) {
     status.Publish(msg::PROCESS_FAILED, why);
     LogError(why);
     return 2;
@@ -69,7 +119,7 @@ int RunAgent(const AgentOptions& options) {
     status_reader.emplace(participant, &inbox, /*scenario=*/false, /*control=*/false,
                           /*status=*/true);
   }
-  Agent agent(participant, std::move(*run), robot, &status, &inbox, options.plant);
+  Agent agent(participant, std::move(*run), robot, &status, &inbox, embodiment);
   std::vector<InboxEvent> early;
   early.reserve(pending.size());
   for (InboxEvent& e : pending) early.push_back(std::move(e));

@@ -80,10 +80,17 @@ std::function<int()> SetupAgent(CLI::App& app) {
   app.add_option("--scenario-timeout", *timeout, "seconds to wait for the scenario")
       ->check(CLI::Range(1, 86400));
   auto plant = std::make_shared<std::string>("sim");
-  app.add_option("--plant", *plant,
-                 "sim: simulate the robot in-process (default); driver: command the robot's "
-                 "driver over DDS (cmd_vel out, pose in; real-time runs only, docs/DDS.md)")
-      ->check(CLI::IsMember({"sim", "driver"}));
+  CLI::Option* plant_option =
+      app.add_option("--plant", *plant,
+                     "sim: simulate the robot in-process (default); driver: a ROS 2 robot on "
+                     "/mocam/robot/<id>/cmd_vel (world-frame Twist) and /mocam/robot/<id>/pose "
+                     "(PoseStamped in 'world'; holonomic robots, real time at time scale 1; "
+                     "docs/DDS.md)")
+          ->check(CLI::IsMember({"sim", "driver"}));
+  app.add_option("--fleet", o->fleet_file,
+                 "fleet file: the robot's plant (sim, ros2, observed) and its ROS 2 topics, "
+                 "types and frames (docs/ROBOTS.md)")
+      ->excludes(plant_option);
   services::AddDdsOptions(app, &o->dds);
   auto level = std::make_shared<std::string>();
   AddLogLevelOption(app, level.get());

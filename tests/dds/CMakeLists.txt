@@ -43,6 +43,6 @@ target_compile_definitions(multiprocess_test
                                    MOCAM_DDS_PROFILES_SOURCE_DIR="${PROJECT_SOURCE_DIR}/deploy/profiles")
 add_dependencies(multiprocess_test dds_test_child)
 
-# The robot driver seam (services/dds/driver_plant.h): domain 230.
-mocam_add_test(driver_plant_test SOURCES driver_plant_test.cc
+# The ROS 2 robot seam (services/dds/ros2_plant.h): domain 230.
+mocam_add_test(ros2_plant_test SOURCES ros2_plant_test.cc
                LIBS mocam_dds_test_support mocam_services LABELS dds)

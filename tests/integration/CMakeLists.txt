@@ -12,7 +12,9 @@ add_executable(mocam_trace_compare trace_compare.cc)
 target_link_libraries(mocam_trace_compare PRIVATE mocam_io mocam_warnings)
 add_executable(mocam_rogue rogue.cc)
 target_link_libraries(mocam_rogue PRIVATE mocam_services mocam_warnings)
-set_target_properties(mocam_trace_compare mocam_rogue PROPERTIES
+add_executable(mocam_robot_standin robot_standin.cc)
+target_link_libraries(mocam_robot_standin PRIVATE mocam_services mocam_warnings)
+set_target_properties(mocam_trace_compare mocam_rogue mocam_robot_standin PROPERTIES
   RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
 
 execute_process(COMMAND unshare --mount --propagation private -- true
@@ -47,7 +49,7 @@ function(mocam_integration_test name)
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(integration.${name} PROPERTIES
     LABELS integration RUN_SERIAL ${serial} TIMEOUT 600
-    ENVIRONMENT "MOCAM=$<TARGET_FILE:mocam>;MOCAM_TRACE_COMPARE=$<TARGET_FILE:mocam_trace_compare>;MOCAM_ROGUE=$<TARGET_FILE:mocam_rogue>;MOCAM_DOMAIN_ID=${domain};${ARG_ENV}")
+    ENVIRONMENT "MOCAM=$<TARGET_FILE:mocam>;MOCAM_TRACE_COMPARE=$<TARGET_FILE:mocam_trace_compare>;MOCAM_ROGUE=$<TARGET_FILE:mocam_rogue>;MOCAM_ROBOT_STANDIN=$<TARGET_FILE:mocam_robot_standin>;MOCAM_DOMAIN_ID=${domain};${ARG_ENV}")
 endfunction()
 
 set(S ${PROJECT_SOURCE_DIR}/deploy/scenarios)
@@ -156,3 +158,12 @@ set(MOCAM_IT_DOMAIN 230)
 mocam_integration_test(driver_plant_realtime SCRIPT driver_run.sh
   ARGS ${S}/paper-scenario-2.yaml prey --time-scale 5 --rate 50
   ENV KILL_DRIVER=1 MOCAM_RELIABILITY_DIR=${MOCAM_RELIABILITY_DIR})
+
+# A ROS 2 robot's agent ended by SIGTERM or SIGINT mid-run: the last command on its topic is zero
+# (docs/DDS.md, "Robot drivers", safety); first, a ROS 2 plant at time scale 5 is refused.
+# Domains 224 and 225, fixed.
+set(MOCAM_IT_DOMAIN 223)
+foreach(signal TERM INT)
+  mocam_integration_test(ros2_agent_sig${signal} SCRIPT ros2_agent_signal.sh
+    ARGS ${S}/paper-scenario-2.yaml prey 0 25 ${signal} --rate 50)
+endforeach()

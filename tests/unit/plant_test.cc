@@ -1,6 +1,7 @@
 // The plant seam (common/runtime/plant.h): the freshness rule of a measured plant, the real-time
-// agent holding still while its own plant is not fresh, and the point mass of the simulated
-// robot driver (common/runtime/driven_point_mass.h).
+// agent holding still (a zero command) while its own plant is not fresh or a needed peer is lost
+// or stale, an observed robot never commanded, and the point mass of the simulated robot driver
+// (common/runtime/driven_point_mass.h).
 
 #include "common/runtime/plant.h"
 
@@ -147,6 +148,77 @@ TEST(RealtimeAgentPlantTest, HoldsWithThePlantsReasonWhileNotFreshAndResumes) {
   EXPECT_FALSE(tick.holding);
   EXPECT_EQ(tick.reason, "");
   EXPECT_GT(plant.last_command_.norm(), 0.0);
+}
+
+TEST(RealtimeAgentPlantTest, LostOrStalePeerCommandsZero) {
+  // What a ROS 2 robot must be sent when its agent loses a needed peer (docs/DDS.md, "Robot
+  // drivers", safety): a zero command, every period, until the peer is back.
+  const core::Scenario s = testing::PaperScenario1();
+  const core::LyapunovFunction L(s);
+  MeasuredPlant plant(s.shadowees[0].initial_position);
+  RealtimeAgent prey(L, 0, &plant, 0.3, 1.0);
+  RobotSample hunter;
+  hunter.robot = 1;
+  hunter.r = 10.0;
+  hunter.position = {10.0, 0.0};
+  ASSERT_FALSE(prey.Step(
+                       [&](int) {
+                         return std::optional<PeerState>(PeerState{hunter, 0.01});
+                       },
+                       0.02, 0.02)
+                   .holding);
+  ASSERT_GT(plant.last_command_.norm(), 0.0);
+  const RealtimeAgent::Tick lost = prey.Step(
+      [&](int) {
+        return std::optional<PeerState>(PeerState{hunter, 0.01, /*lost=*/true});
+      },
+      0.04, 0.02);
+  EXPECT_TRUE(lost.holding);
+  EXPECT_EQ(plant.last_command_, Vec2(0, 0));
+  plant.last_command_ = {1, 1};
+  const RealtimeAgent::Tick stale = prey.Step(
+      [&](int) {
+        return std::optional<PeerState>(PeerState{hunter, 0.31});
+      },
+      0.06, 0.02);
+  EXPECT_TRUE(stale.holding);
+  EXPECT_EQ(plant.last_command_, Vec2(0, 0));
+}
+
+/// An observed robot: its position and velocity are measured; it must never be commanded.
+class ObservedPlant final : public Plant {
+ public:
+  Vec2 Position() const override { return z; }
+  void Command(const Vec2& /*v*/, double /*dt_s*/) override { ++commands; }
+  bool Fresh(std::string* why) const override {
+    if (!fresh && why != nullptr) *why = "no pose of prey on /prey/odom";
+    return fresh;
+  }
+  std::optional<Vec2> ObservedVelocity() const override { return v; }
+  Vec2 z{3, 4};
+  Vec2 v{0.1, -0.2};
+  bool fresh = true;
+  int commands = 0;
+};
+
+TEST(RealtimeAgentPlantTest, ObservedShadoweePublishesItsMeasuredStateAndIsNeverCommanded) {
+  const core::Scenario s = testing::PaperScenario1();
+  const core::LyapunovFunction L(s);
+  ObservedPlant plant;
+  RealtimeAgent prey(L, 0, &plant, 0.3, 1.0);
+  // No peer is needed: the law is not evaluated for it.
+  auto none = [](int) -> std::optional<PeerState> { return std::nullopt; };
+  RealtimeAgent::Tick tick = prey.Step(none, 0.02, 0.02);
+  EXPECT_FALSE(tick.holding) << tick.reason;
+  EXPECT_EQ(tick.sample.position, Vec2(3, 4));
+  EXPECT_EQ(tick.sample.velocity, Vec2(0.1, -0.2));
+  EXPECT_EQ(tick.sample.input, Vec2(0.1, -0.2));
+  plant.fresh = false;
+  tick = prey.Step(none, 0.04, 0.02);
+  EXPECT_TRUE(tick.holding);
+  EXPECT_EQ(tick.reason, "no pose of prey on /prey/odom");
+  EXPECT_EQ(tick.sample.velocity, Vec2(0, 0));  // not extrapolated while its pose is stale
+  EXPECT_EQ(plant.commands, 0);
 }
 
 TEST(DrivenPointMassTest, WithoutLagMovesExactlyAsCommanded) {
