@@ -79,11 +79,19 @@ int RunAgent(const AgentOptions& options) {
   runtime::FleetRobot embodiment;
   std::string how = "--plant sim";
   if (fleet) {
+    // The scenario message carries the run as the coordinator set it (its --mode and
+    // --time-scale may differ from the file's run section): that is what is checked.
+    core::Scenario as_run = run->scenario;
+    as_run.run.mode = run->run.mode == dds::RunMode::kRealtime ? core::RunMode::kRealtime
+                                                               : core::RunMode::kLockstep;
+    as_run.run.time_scale = run->run.time_scale;
     try {
-      runtime::ValidateFleetAgainst(*fleet, run->scenario);
+      runtime::ValidateFleetAgainst(*fleet, as_run);
     } catch (const core::ScenarioError& e) {
-      status.Publish(msg::PROCESS_FAILED, "fleet file does not fit the scenario");
-      LogError(std::string("fleet file against scenario ") + run->scenario.name + ": " + e.what());
+      status.Publish(msg::PROCESS_FAILED, "the fleet file does not fit the run");
+      LogError(std::string("the fleet file does not fit run ") + std::to_string(run->run.run_id) +
+               " of scenario " + run->scenario.name +
+               " (as the coordinator published it): " + e.what());
       return 2;
     }
     embodiment = fleet->Robot(options.robot_id);

@@ -167,3 +167,8 @@ foreach(signal TERM INT)
   mocam_integration_test(ros2_agent_sig${signal} SCRIPT ros2_agent_signal.sh
     ARGS ${S}/paper-scenario-2.yaml prey 0 25 ${signal} --rate 50)
 endforeach()
+# A unicycle hunter behind ROS 2 topics from a fleet file (TwistStamped body frame, Odometry in
+# odom with an origin), with mocam_robot_standin as the robot. Domain 219, fixed.
+set(MOCAM_IT_DOMAIN 218)
+mocam_integration_test(ros2_fleet_unicycle SCRIPT ros2_fleet_run.sh
+  ARGS ${S}/paper-scenario-2-unicycle-hunter.yaml --rate 50)

@@ -4,7 +4,8 @@
 // own clock, and publishes its pose (PoseStamped or Odometry) in frame --frame-id at --rate Hz.
 // What the tests read: "first moving command" when a non-zero command first arrives, "zero
 // command after N command(s)" each time a command is zero after a non-zero one, and at exit
-// (SIGINT/SIGTERM) "last command: linear.x=… linear.y=… angular.z=… (N commands)". A robot
+// (SIGINT/SIGTERM) "last command: linear.x=… linear.y=… angular.z=… (N commands); peaks
+// |linear.x|=… |linear.y|=… |angular.z|=…" (the largest magnitudes received). A robot
 // stops on its own when commands stop for --cmd-timeout-ms (as ROS 2 base controllers do).
 //
 //   mocam_robot_standin --command /ns/cmd_vel --command-type twist|twist_stamped
@@ -12,6 +13,7 @@
 //                       [--kinematics holonomic|unicycle] [--x X --y Y --yaw PSI] [--rate HZ]
 //                       [--cmd-timeout-ms MS] [--domain N]
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -57,6 +59,9 @@ class CommandState {
       services::Log("zero command after " + std::to_string(count_) + " command(s)");
     }
     last_ = c;
+    max_.vx = std::max(max_.vx, std::abs(c.vx));
+    max_.vy = std::max(max_.vy, std::abs(c.vy));
+    max_.wz = std::max(max_.wz, std::abs(c.wz));
     received_ = Clock::now();
   }
   Twist3 Current(std::chrono::milliseconds timeout) const {
@@ -70,12 +75,17 @@ class CommandState {
     std::snprintf(line, sizeof line,
                   "last command: linear.x=%.17g linear.y=%.17g angular.z=%.17g (%llu commands)",
                   last_.vx, last_.vy, last_.wz, static_cast<unsigned long long>(count_));
-    return line;
+    char peaks[160];
+    std::snprintf(peaks, sizeof peaks,
+                  "; peaks |linear.x|=%.17g |linear.y|=%.17g |angular.z|=%.17g", max_.vx, max_.vy,
+                  max_.wz);
+    return std::string(line) + peaks;
   }
 
  private:
   mutable std::mutex mutex_;
   Twist3 last_;
+  Twist3 max_;  // the largest magnitude of each member received
   std::optional<Clock::time_point> received_;
   unsigned long long count_ = 0;
   bool moving_ = false;
