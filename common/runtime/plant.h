@@ -24,6 +24,11 @@ using core::Vec2;
 class Plant {
  public:
   virtual ~Plant() = default;
+  /// Takes the measurement a control period works on: Position(), Heading(), Fresh() and the
+  /// conversion inside Command() (a unicycle's (v, ω) at that heading) refer to it until the next
+  /// call, so that a period's command is formed and sent at one heading even while new poses
+  /// arrive. The simulated plants are their own measurement: nothing to take.
+  virtual void Measure() {}
   /// The measured position, m, world frame: a unicycle's control point z (docs/MATH.md F).
   virtual Vec2 Position() const = 0;
   /// The measured heading ψ, rad, of a unicycle; 0 for a point mass.

@@ -56,6 +56,7 @@ RealtimeAgent::Tick RealtimeAgent::Step(
   const core::Scenario& scenario = L_.scenario();
   std::optional<PeerState> chased;
   // The robot's own measured position first: without it no input can be computed.
+  plant_->Measure();
   std::string plant_why;
   if (!plant_->Fresh(&plant_why)) {
     tick.holding = true;

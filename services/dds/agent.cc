@@ -58,6 +58,7 @@ Agent::Agent(const std::shared_ptr<dds::Participant>& participant, dds::Scenario
     ros2_plant_ =
         std::make_unique<Ros2Plant>(participant, id_, embodiment, core::BodyOf(scenario_, robot),
                                     z[core::Idx(robot)], psi0, run_.run.stale_timeout);
+    Log(ros2_plant_->Describe());
   }
 }
 
@@ -269,7 +270,6 @@ int Agent::RunRealtime() {
   // With a ROS 2 plant, a pose that is missing or stale makes the agent hold (Plant::Fresh).
   runtime::Plant* plant =
       ros2_plant_ ? static_cast<runtime::Plant*>(ros2_plant_.get()) : simulated.get();
-  if (ros2_plant_) Log(ros2_plant_->Describe());
   const double stale_s = std::chrono::duration<double>(run_.run.stale_timeout).count();
   runtime::RealtimeAgent agent(L_, robot_, plant, stale_s, run_.run.time_scale);
   std::unique_lock<std::mutex> lock(mutex_);

@@ -3,7 +3,7 @@
 #include <sstream>
 
 #include "common/core/robot_ids.h"
-#include "common/core/scenario_validation.h"
+#include "common/core/scenario_error.h"
 #include "common/dds/identity.h"
 #include "services/dds/agent.h"
 

@@ -86,8 +86,8 @@ Ros2Plant::Ros2Plant(const std::shared_ptr<dds::Participant>& participant,
       body_(runtime::Ros2BodyOf(body)),
       command_frame_id_(FrameIdOf(robot)),
       pose_timeout_s_(std::chrono::duration<double>(pose_timeout).count()),
-      position_(initial_position),
-      heading_(initial_heading) {
+      latest_{initial_position, initial_heading, std::nullopt, {0, 0}},
+      measured_(latest_) {
   if (!observed_) {
     const std::string topic = runtime::DdsTopicOf(robot_.command->topic);
     if (robot_.command->type == CommandType::kTwist) {
@@ -141,9 +141,9 @@ void Ros2Plant::OnPose(const runtime::PoseMessage& message) {
     last_rejection_ = why;
     return;
   }
-  position_ = runtime::ControlledPosition(*world, body_);
-  heading_ = body_.unicycle ? world->yaw : 0.0;
-  received_ = now;
+  latest_.position = runtime::ControlledPosition(*world, body_);
+  latest_.heading = body_.unicycle ? world->yaw : 0.0;
+  latest_.received = now;
   ++accepted_;
   // A robot's stamps time its poses better than their arrival here, which bursts under load.
   const bool stamped = message.stamp_ns > 0 && velocity_base_stamp_ns_ > 0;
@@ -152,28 +152,33 @@ void Ros2Plant::OnPose(const runtime::PoseMessage& message) {
                           ? 1e-9 * static_cast<double>(message.stamp_ns - velocity_base_stamp_ns_)
                           : std::chrono::duration<double>(now - *velocity_base_time_).count();
   if (velocity_base_time_ && dt_s >= kMinVelocityIntervalS) {
-    velocity_ = (position_ - velocity_base_) / dt_s;
+    latest_.velocity = (latest_.position - velocity_base_) / dt_s;
   }
   if (!velocity_base_time_ || dt_s >= kMinVelocityIntervalS || dt_s < 0.0) {
     velocity_base_time_ = now;
     velocity_base_stamp_ns_ = message.stamp_ns;
-    velocity_base_ = position_;
+    velocity_base_ = latest_.position;
   }
+}
+
+void Ros2Plant::Measure() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  measured_ = latest_;
 }
 
 runtime::Vec2 Ros2Plant::Position() const {
   std::lock_guard<std::mutex> lock(mutex_);
-  return position_;
+  return measured_.position;
 }
 
 double Ros2Plant::Heading() const {
   std::lock_guard<std::mutex> lock(mutex_);
-  return heading_;
+  return measured_.heading;
 }
 
 runtime::Vec2 Ros2Plant::MeasuredVelocity() const {
   std::lock_guard<std::mutex> lock(mutex_);
-  return velocity_;
+  return measured_.velocity;
 }
 
 std::optional<runtime::Vec2> Ros2Plant::ObservedVelocity() const {
@@ -224,10 +229,12 @@ void Ros2Plant::Stop() {
 bool Ros2Plant::Fresh(std::string* why) const {
   std::lock_guard<std::mutex> lock(mutex_);
   std::optional<double> age_s;
-  if (received_) age_s = std::chrono::duration<double>(Clock::now() - *received_).count();
+  if (measured_.received) {
+    age_s = std::chrono::duration<double>(Clock::now() - *measured_.received).count();
+  }
   const bool fresh = runtime::MeasurementFresh(
       age_s, pose_timeout_s_, "pose of " + robot_id_ + " on " + robot_.pose->topic, why);
-  if (!fresh && why != nullptr && !received_ && rejected_ > 0) {
+  if (!fresh && why != nullptr && !measured_.received && rejected_ > 0) {
     *why += " (" + std::to_string(rejected_) + " rejected: " + last_rejection_ + ")";
   }
   return fresh;

@@ -5,9 +5,10 @@
 /// --plant driver`): the seam to a real robot, docs/DDS.md "Robot drivers". The DDS shell of
 /// runtime/ros2_commands.h: Command() turns the agent's world velocity of the control point into
 /// the robot's command frame, clamps it to the robot's limits and publishes it as Twist or
-/// TwistStamped on the robot's command topic; Position() and Heading() come from the latest
-/// accepted pose (PoseStamped or Odometry) placed in the world by the pose origin (the control
-/// point z for a unicycle), and Fresh() says whether it is recent enough to control on. An
+/// TwistStamped on the robot's command topic; Position() and Heading() come from the accepted
+/// pose (PoseStamped or Odometry) latched by Measure() at the period's start, placed in the world
+/// by the pose origin (the control point z for a unicycle), and Fresh() says whether it is recent
+/// enough to control on. An
 /// observed robot has no command writer at all: Command() does nothing. The control code
 /// (runtime::RealtimeAgent) is the same as with the simulated plants; it holds still, with the
 /// reason Fresh() gives, while the pose is missing or stale, and a holding agent's zero command
@@ -50,11 +51,14 @@ class Ros2Plant final : public runtime::Plant {
   Ros2Plant(const Ros2Plant&) = delete;
   Ros2Plant& operator=(const Ros2Plant&) = delete;
 
+  /// Latches the latest accepted pose (Plant::Measure): Position(), Heading(), Fresh(),
+  /// MeasuredVelocity() and the heading Command() converts at are the latched pose's.
+  void Measure() override;
   runtime::Vec2 Position() const override;
   double Heading() const override;
-  /// Publishes the command for `velocity` (m/s, world, of the control point) at the measured
-  /// heading (runtime::CommandFor), clamped to the limits. `dt_s` is not used: the robot moves on
-  /// its own clock until the next command. Observed robots: nothing.
+  /// Publishes the command for `velocity` (m/s, world, of the control point) at the heading
+  /// latched by Measure() (runtime::CommandFor), clamped to the limits. `dt_s` is not used: the
+  /// robot moves on its own clock until the next command. Observed robots: nothing.
   void Command(const runtime::Vec2& velocity, double dt_s) override;
   bool Fresh(std::string* why) const override;
   /// Observed robots: MeasuredVelocity(); commanded ones: nullopt.
@@ -97,15 +101,20 @@ class Ros2Plant final : public runtime::Plant {
   const runtime::Ros2Body body_;
   const std::string command_frame_id_;  // header.frame_id of a TwistStamped
   const double pose_timeout_s_;
+  /// A pose as the agent uses it.
+  struct Measurement {
+    runtime::Vec2 position{0, 0};               ///< m, world (a unicycle's control point)
+    double heading = 0.0;                       ///< rad, world (0 for a holonomic robot)
+    std::optional<Clock::time_point> received;  ///< when accepted; nullopt: none yet
+    runtime::Vec2 velocity{0, 0};               ///< m/s, world, by finite differences
+  };
   mutable std::mutex mutex_;  // everything below but the endpoints
-  runtime::Vec2 position_;
-  double heading_;
-  std::optional<Clock::time_point> received_;
+  Measurement latest_;        // of the last accepted pose (OnPose)
+  Measurement measured_;      // latched by Measure()
   // The pose the measured velocity is differenced from: when received, and its stamp.
   std::optional<Clock::time_point> velocity_base_time_;
   std::int64_t velocity_base_stamp_ns_ = 0;
   runtime::Vec2 velocity_base_{0, 0};
-  runtime::Vec2 velocity_{0, 0};
   std::uint64_t accepted_ = 0;
   std::uint64_t rejected_ = 0;
   std::uint64_t clamped_ = 0;

@@ -71,6 +71,20 @@ class CommandLog {
   std::unique_ptr<Reader<Msg>> reader_;
 };
 
+// What the plant measures now: Plant::Measure, as the agent takes it at each period's start.
+runtime::Vec2 PositionNow(services::Ros2Plant& plant) {
+  plant.Measure();
+  return plant.Position();
+}
+double HeadingNow(services::Ros2Plant& plant) {
+  plant.Measure();
+  return plant.Heading();
+}
+bool FreshNow(services::Ros2Plant& plant, std::string* why) {
+  plant.Measure();
+  return plant.Fresh(why);
+}
+
 geometry_msgs::msg::PoseStamped Pose(double x, double y, const std::string& frame = "world") {
   geometry_msgs::msg::PoseStamped pose;
   pose.header().frame_id(frame);
@@ -128,9 +142,9 @@ TEST_F(Ros2PlantTest, DefaultInterfaceCommandReachesTheRobotAndItsPoseComesBack)
 
     // No pose yet: the initial position, not fresh, and the reason says so.
     std::string why;
-    EXPECT_FALSE(plant.Fresh(&why));
+    EXPECT_FALSE(FreshNow(plant, &why));
     EXPECT_EQ(why, "no pose of r1 on /mocam/robot/r1/pose");
-    EXPECT_EQ(plant.Position(), runtime::Vec2(3.0, 4.0));
+    EXPECT_EQ(PositionNow(plant), runtime::Vec2(3.0, 4.0));
 
     // The command in m/s, world frame (a ros2 plant runs at time scale 1 only).
     plant.Command({0.25, -1.5}, 0.02);
@@ -149,9 +163,9 @@ TEST_F(Ros2PlantTest, DefaultInterfaceCommandReachesTheRobotAndItsPoseComesBack)
     // A pose in another frame is rejected; one in the world frame is the position.
     ASSERT_TRUE(pose_writer.Write(Pose(7.0, 8.0, "odom")));
     ASSERT_TRUE(Eventually([&] { return plant.poses_rejected() == 1; }));
-    EXPECT_FALSE(plant.Fresh(&why));
+    EXPECT_FALSE(FreshNow(plant, &why));
     EXPECT_EQ(why, "no pose of r1 on /mocam/robot/r1/pose (1 rejected: frame 'odom', not 'world')");
-    EXPECT_EQ(plant.Position(), runtime::Vec2(3.0, 4.0));
+    EXPECT_EQ(PositionNow(plant), runtime::Vec2(3.0, 4.0));
     ASSERT_TRUE(pose_writer.Write(Pose(std::nan(""), 8.0)));
     ASSERT_TRUE(Eventually([&] { return plant.poses_rejected() == 2; }));
 
@@ -161,24 +175,30 @@ TEST_F(Ros2PlantTest, DefaultInterfaceCommandReachesTheRobotAndItsPoseComesBack)
       std::this_thread::sleep_for(milliseconds(20));
     }
     const double last_x = 3.0 + 0.01 * 10;
-    ASSERT_TRUE(Eventually([&] { return plant.Position().x() == last_x; }));
-    EXPECT_TRUE(plant.Fresh(&why));
-    EXPECT_EQ(plant.Position(), runtime::Vec2(last_x, 4.0));
-    EXPECT_EQ(plant.Heading(), 0.0);  // a holonomic robot has none
+    ASSERT_TRUE(Eventually([&] { return PositionNow(plant).x() == last_x; }));
+    EXPECT_TRUE(FreshNow(plant, &why));
+    EXPECT_EQ(PositionNow(plant), runtime::Vec2(last_x, 4.0));
+    EXPECT_EQ(HeadingNow(plant), 0.0);  // a holonomic robot has none
 
     // The robot goes silent: stale after the 300 ms timeout, with the age in the reason.
     const auto silent_since = std::chrono::steady_clock::now();
-    ASSERT_TRUE(Eventually([&] { return !plant.Fresh(nullptr); }, milliseconds(2000)));
+    ASSERT_TRUE(Eventually([&] { return !FreshNow(plant, nullptr); }, milliseconds(2000)));
     EXPECT_GE(Ms(std::chrono::steady_clock::now() - silent_since), 250.0);
-    EXPECT_FALSE(plant.Fresh(&why));
+    EXPECT_FALSE(FreshNow(plant, &why));
     EXPECT_EQ(why.rfind("pose of r1 on /mocam/robot/r1/pose is ", 0), 0u) << why;
     EXPECT_NE(why.find(" ms old (timeout 300 ms)"), std::string::npos) << why;
-    EXPECT_EQ(plant.Position(), runtime::Vec2(last_x, 4.0));  // the last measurement stays
+    EXPECT_EQ(PositionNow(plant), runtime::Vec2(last_x, 4.0));  // the last measurement stays
 
     // It speaks again: fresh at once.
     ASSERT_TRUE(pose_writer.Write(Pose(3.2, 4.0)));
-    ASSERT_TRUE(Eventually([&] { return plant.Fresh(nullptr); }));
+    ASSERT_TRUE(Eventually([&] { return FreshNow(plant, nullptr); }));
+    EXPECT_EQ(PositionNow(plant), runtime::Vec2(3.2, 4.0));
+    // A period works on the pose it measured at its start: a newer one counts from the next.
+    const std::uint64_t accepted = plant.poses_received();
+    ASSERT_TRUE(pose_writer.Write(Pose(3.3, 4.0)));
+    ASSERT_TRUE(Eventually([&] { return plant.poses_received() > accepted; }));
     EXPECT_EQ(plant.Position(), runtime::Vec2(3.2, 4.0));
+    EXPECT_EQ(PositionNow(plant), runtime::Vec2(3.3, 4.0));
     plant.Command({1.0, 1.0}, 0.02);
     EXPECT_EQ(plant.failed_commands(), 0u);
     ASSERT_TRUE(Eventually([&] { return commands.last().linear().x() == 1.0; }));
@@ -216,10 +236,10 @@ TEST_F(Ros2PlantTest, BodyFrameTwistStampedAndOdometryWithAnOrigin) {
     // (1, 3) facing +y (π/2), so its control point (ℓ = 0.1) is (1, 3.1).
     ASSERT_TRUE(odom_writer.Write(Odom(1.0, 0.0, 0.0)));
     ASSERT_TRUE(Eventually([&] { return plant.poses_received() == 1; }));
-    EXPECT_TRUE(plant.Fresh(nullptr));
-    EXPECT_NEAR(plant.Position().x(), 1.0, 1e-12);
-    EXPECT_NEAR(plant.Position().y(), 3.1, 1e-12);
-    EXPECT_NEAR(plant.Heading(), M_PI / 2, 1e-12);
+    EXPECT_TRUE(FreshNow(plant, nullptr));
+    EXPECT_NEAR(PositionNow(plant).x(), 1.0, 1e-12);
+    EXPECT_NEAR(PositionNow(plant).y(), 3.1, 1e-12);
+    EXPECT_NEAR(HeadingNow(plant), M_PI / 2, 1e-12);
 
     // Control-point velocity u = (0.05, 0.2) at heading π/2: v = u · e(ψ) = 0.2,
     // ω = u · e⊥(ψ) / ℓ = −0.05 / 0.1 = −0.5.
@@ -242,7 +262,7 @@ TEST_F(Ros2PlantTest, BodyFrameTwistStampedAndOdometryWithAnOrigin) {
     unset.pose().pose().orientation().w(0.0);  // all zero: ROS 2's unset orientation
     ASSERT_TRUE(odom_writer.Write(unset));
     ASSERT_TRUE(Eventually([&] { return plant.poses_rejected() == 2; }));
-    EXPECT_NEAR(plant.Position().y(), 3.1, 1e-12);
+    EXPECT_NEAR(PositionNow(plant).y(), 3.1, 1e-12);
     EXPECT_EQ(plant.poses_received(), 1u);
 
     // A real-time agent on this plant: with a fresh pose it commands; once the pose is stale it
@@ -267,7 +287,7 @@ TEST_F(Ros2PlantTest, BodyFrameTwistStampedAndOdometryWithAnOrigin) {
     EXPECT_NE(c.twist().linear().x() == 0.0 && c.twist().angular().z() == 0.0, true);
     EXPECT_LE(std::abs(c.twist().linear().x()), 0.26 + 1e-12);
     EXPECT_LE(std::abs(c.twist().angular().z()), 1.82 + 1e-12);
-    ASSERT_TRUE(Eventually([&] { return !plant.Fresh(nullptr); }, milliseconds(2000)));
+    ASSERT_TRUE(Eventually([&] { return !FreshNow(plant, nullptr); }, milliseconds(2000)));
     tick = prey.Step(fresh_peer, 0.04, 0.02);
     EXPECT_TRUE(tick.holding);
     EXPECT_EQ(tick.reason.rfind("pose of prey on /tb3_1/odom is ", 0), 0u) << tick.reason;
@@ -278,7 +298,7 @@ TEST_F(Ros2PlantTest, BodyFrameTwistStampedAndOdometryWithAnOrigin) {
 
     // Moving again, then the plant is destroyed: zero.
     ASSERT_TRUE(odom_writer.Write(Odom(1.0, 0.0, 0.0)));
-    ASSERT_TRUE(Eventually([&] { return plant.Fresh(nullptr); }));
+    ASSERT_TRUE(Eventually([&] { return FreshNow(plant, nullptr); }));
     plant.Command({0.05, 0.2}, 0.02);
     ASSERT_TRUE(Eventually([&] { return commands.last().twist().linear().x() > 0.0; }));
   }
@@ -316,7 +336,8 @@ TEST_F(Ros2PlantTest, ObservedRobotHasNoCommandWriterAndItsVelocityIsMeasured) {
     ASSERT_TRUE(pose_writer.Write(pose));
     std::this_thread::sleep_for(milliseconds(20));
   }
-  ASSERT_TRUE(Eventually([&] { return plant.Position().x() == 0.05 * 5; }));
+  ASSERT_TRUE(Eventually([&] { return PositionNow(plant).x() == 0.05 * 5; }));
+  plant.Measure();
   const runtime::Vec2 v = *plant.ObservedVelocity();
   EXPECT_NEAR(v.x(), 0.5, 1e-9);
   EXPECT_NEAR(v.y(), 0.0, 1e-12);

@@ -150,13 +150,13 @@ mocam_integration_test(t_max_not_converged_lockstep SCRIPT t_max_not_converged.s
 mocam_integration_test(coordinator_bad_scenario SCRIPT coordinator_bad_scenario.sh
   ARGS ${S}/paper-scenario-1.yaml)
 
-# The robot driver seam (docs/DDS.md, "Robot drivers"): the shadowee's agent with --plant driver
-# and `mocam driver` as its robot; the driver is killed mid-run and restarted. Domain 231, fixed
-# (230: tests/dds/driver_plant_test; 232, the port formula's last domain, did not work:
+# The ROS 2 robot seam (docs/DDS.md, "Robot drivers"): the shadowee's agent with --plant driver
+# and `mocam driver` as its robot, at time scale 1 (paper scenario 2 converges at t = 82 s); the
+# driver is killed mid-run and restarted. Domain 231, fixed (230: tests/dds/ros2_plant_test; 232, the port formula's last domain, did not work:
 # "Calculated port number is too high").
 set(MOCAM_IT_DOMAIN 230)
 mocam_integration_test(driver_plant_realtime SCRIPT driver_run.sh
-  ARGS ${S}/paper-scenario-2.yaml prey --time-scale 5 --rate 50
+  ARGS ${S}/paper-scenario-2.yaml prey --time-scale 1 --rate 50
   ENV KILL_DRIVER=1 MOCAM_RELIABILITY_DIR=${MOCAM_RELIABILITY_DIR})
 
 # A ROS 2 robot's agent ended by SIGTERM or SIGINT mid-run: the last command on its topic is zero

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# The robot driver seam (docs/DDS.md, "Robot drivers"): a real-time run where robot ROBOT's
-# agent runs with `--plant driver` and `mocam driver` is its robot (the simulated stand-in for a
-# real robot's driver: cmd_vel in, pose out); the other robots are simulated in their agents.
+# The ROS 2 robot seam (docs/DDS.md, "Robot drivers"): a real-time run (time scale 1: a ROS 2
+# plant takes no other) where robot ROBOT's agent runs with `--plant driver` and `mocam driver` is
+# its robot (the simulated stand-in for a real robot: cmd_vel in, pose out); the other robots are
+# simulated in their agents.
 #
 #   driver_run.sh SCENARIO ROBOT [coordinator options...]
 #
@@ -31,7 +32,8 @@ start lockstep_coordinator "$MOCAM" coordinator "$scenario" --mode lockstep --no
 start lockstep_agent "$MOCAM" agent --id "$robot" --plant driver
 wait_for lockstep_agent 60
 ((STATUS == 2)) || fail "--plant driver in a lock-step run: exit $STATUS, expected 2"
-grep -q -- "--plant driver needs a real-time run" "$WORK/lockstep_agent.log" ||
+grep -q -- "--plant driver: robot $robot is plant ros2, which needs a real-time run" \
+  "$WORK/lockstep_agent.log" ||
   fail "no clear error for --plant driver in a lock-step run"
 kill -TERM "$(pid_of lockstep_coordinator)"
 wait_for lockstep_coordinator 30
@@ -52,7 +54,7 @@ start_position() { grep -o "driving $robot from ([^)]*)" "$WORK/$1.log"; }
 initial=$(start_position driver)
 echo "$initial"
 wait_log driver "first command received" 60
-wait_log "agent_$robot" "plant: the driver of $robot" 10
+wait_log "agent_$robot" "plant ros2 for $robot" 10
 driver_log=driver
 
 if [[ ${KILL_DRIVER:-0} == 1 ]]; then
@@ -61,9 +63,9 @@ if [[ ${KILL_DRIVER:-0} == 1 ]]; then
   resumed_before=$(count_resumed)
   kill_hard driver
   echo "killed the driver of $robot at $KILLED_AT"
-  t_hold=$(wait_log_time "agent_$robot" "holding: pose from the driver of $robot is [0-9]+ ms old" 10)
+  t_hold=$(wait_log_time "agent_$robot" "holding: pose of $robot on /mocam/robot/$robot/pose is [0-9]+ ms old" 10)
   figure hold_after_kill_ms "$(ms_between "$KILLED_AT" "$t_hold")"
-  grep -h "holding: pose from the driver" "$WORK/agent_$robot.log" | tail -n 1
+  grep -h "holding: pose of $robot" "$WORK/agent_$robot.log" | tail -n 1
   sleep 1  # the robot is down for a while; the agent keeps holding
   (($(count_resumed) == resumed_before)) || fail "the agent resumed without a driver"
   start driver_restarted "$MOCAM" driver --id "$robot"

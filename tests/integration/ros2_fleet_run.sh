@@ -6,8 +6,9 @@
 # (−0.1, 2), odom turned by 0.5 rad against the world), and mocam_robot_standin as the robot. The
 # prey is not in the file: simulated in its agent.
 #
-# Checked: a missing fleet file and one that does not fit the scenario (a world-frame command
-# for the unicycle) exit 2 with the reason; the run under way commands the robot (v, ω) within
+# Checked: a missing fleet file, --fleet with --plant, a fleet file that does not fit the
+# scenario (a world-frame command for the unicycle) and `--plant driver` for the unicycle exit 2
+# with the reason; the run under way commands the robot (v, ω) within
 # its limits (0.26 m/s, 1.82 rad/s) with nothing clamped and without holding; SIGTERM to the
 # hunter's agent leaves a zero command last on the topic.
 #
@@ -33,6 +34,11 @@ status=$?
 set -e
 ((status == 2)) || { cat "$WORK/missing.log"; fail "a missing fleet file: exit $status, expected 2"; }
 grep -q "missing.yaml" "$WORK/missing.log" || fail "the missing fleet file is not named"
+set +e
+"$MOCAM" agent --id hunter --fleet "$WORK/fleet.yaml" --plant driver >"$WORK/both.log" 2>&1
+status=$?
+set -e
+((status == 2)) || { cat "$WORK/both.log"; fail "--fleet with --plant: exit $status, expected 2"; }
 start bad_coordinator "$MOCAM" coordinator "$scenario" --mode realtime --time-scale 1 \
   --no-recorder --ready-timeout 60
 start bad_agent "$MOCAM" agent --id hunter --fleet "$WORK/world-fleet.yaml"
@@ -41,6 +47,12 @@ wait_for bad_agent 60
 grep -q "world-fleet.yaml:4:.*a world-frame velocity is for a holonomic robot" \
   "$WORK/bad_agent.log" || fail "no FILE:LINE error for a world-frame command of a unicycle"
 grep -h "does not fit" "$WORK/bad_agent.log"
+# `--plant driver` (a world-frame Twist) for the unicycle: refused, pointing to --fleet.
+start driver_agent "$MOCAM" agent --id hunter --plant driver
+wait_for driver_agent 60
+((STATUS == 2)) || fail "--plant driver for a unicycle: exit $STATUS, expected 2"
+grep -q -- "--plant driver: robot hunter is a unicycle .*--fleet FILE" "$WORK/driver_agent.log" ||
+  fail "no clear error for --plant driver with a unicycle"
 kill -TERM "$(pid_of bad_coordinator)"
 wait_for bad_coordinator 30
 

@@ -97,6 +97,7 @@ TEST(SimulatedUnicycleTest, StraightWithoutTurnAndTurnsOnTheSpotWithoutSpeed) {
 class MeasuredPlant final : public Plant {
  public:
   explicit MeasuredPlant(Vec2 z) : z_(z) {}
+  void Measure() override { ++measures_; }
   Vec2 Position() const override { return z_; }
   void Command(const Vec2& v, double dt_s) override {
     last_command_ = v;
@@ -108,6 +109,7 @@ class MeasuredPlant final : public Plant {
   }
   bool fresh_ = true;
   Vec2 last_command_{0, 0};
+  int measures_ = 0;
 
  private:
   Vec2 z_;
@@ -128,6 +130,7 @@ TEST(RealtimeAgentPlantTest, HoldsWithThePlantsReasonWhileNotFreshAndResumes) {
   RealtimeAgent::Tick tick = prey.Step(fresh_peer, 0.02, 0.02);
   ASSERT_FALSE(tick.holding) << tick.reason;
   EXPECT_GT(plant.last_command_.norm(), 0.0);
+  EXPECT_EQ(plant.measures_, 1);  // one measurement per period, taken at its start
 
   plant.fresh_ = false;  // the driver went silent; the peer is still fresh
   tick = prey.Step(fresh_peer, 0.04, 0.02);
