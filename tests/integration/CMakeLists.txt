@@ -172,3 +172,8 @@ endforeach()
 set(MOCAM_IT_DOMAIN 218)
 mocam_integration_test(ros2_fleet_unicycle SCRIPT ros2_fleet_run.sh
   ARGS ${S}/paper-scenario-2-unicycle-hunter.yaml --rate 50)
+# An observed shadowee (plant: observed in a fleet file) moving on its own, chased by a simulated
+# hunter. Domain 218, fixed.
+set(MOCAM_IT_DOMAIN 217)
+mocam_integration_test(ros2_observed_prey SCRIPT ros2_observed_run.sh
+  ARGS ${S}/paper-scenario-2.yaml --rate 50)

@@ -11,7 +11,11 @@
 //   mocam_robot_standin --command /ns/cmd_vel --command-type twist|twist_stamped
 //                       --pose /ns/odom --pose-type pose_stamped|odometry [--frame-id odom]
 //                       [--kinematics holonomic|unicycle] [--x X --y Y --yaw PSI] [--rate HZ]
-//                       [--cmd-timeout-ms MS] [--domain N]
+//                       [--cmd-timeout-ms MS] [--drift-x VX --drift-y VY]
+//                       [--domain N]
+//
+// --drift-x, --drift-y: a velocity, m/s in the pose frame, the robot moves at on its own (an
+// observed robot, which nobody commands).
 
 #include <algorithm>
 #include <chrono>
@@ -116,6 +120,8 @@ int StandinMain(int argc, char** argv) {
   std::string frame_id = "world", kinematics = "holonomic";
   runtime::Pose2 pose;
   double rate_hz = 50.0;
+  double drift_x = 0.0;  // m/s, pose frame: a robot that moves on its own (an observed one)
+  double drift_y = 0.0;
   int cmd_timeout_ms = 500;
   services::DdsCliOptions dds_options;
   for (int i = 1; i + 1 < argc; i += 2) {
@@ -141,6 +147,10 @@ int StandinMain(int argc, char** argv) {
       pose.yaw = std::atof(value.c_str());
     else if (key == "--rate")
       rate_hz = std::atof(value.c_str());
+    else if (key == "--drift-x")
+      drift_x = std::atof(value.c_str());
+    else if (key == "--drift-y")
+      drift_y = std::atof(value.c_str());
     else if (key == "--cmd-timeout-ms")
       cmd_timeout_ms = std::atoi(value.c_str());
     else if (key == "--domain")
@@ -195,6 +205,8 @@ int StandinMain(int argc, char** argv) {
   auto next = Clock::now();
   while (!services::StopRequested()) {
     const Twist3 c = commands.Current(std::chrono::milliseconds(cmd_timeout_ms));
+    pose.x += drift_x * dt_s;
+    pose.y += drift_y * dt_s;
     if (kinematics == "holonomic") {
       pose.x += c.vx * dt_s;
       pose.y += c.vy * dt_s;
