@@ -91,7 +91,7 @@ class Ros2Plant final : public runtime::Plant {
   std::size_t pose_writers() const;
 
  private:
-  void OnPose(const runtime::PoseMessage& pose);
+  void OnPose(const runtime::PoseMessage& message);
   /// Writes `command` on whichever command writer the interface has; false if the write failed.
   bool Write(const runtime::TwistCommand& command);
 
