@@ -81,12 +81,8 @@ int RunAgent(const AgentOptions& options) {
   if (fleet) {
     // The scenario message carries the run as the coordinator set it (its --mode and
     // --time-scale may differ from the file's run section): that is what is checked.
-    core::Scenario as_run = run->scenario;
-    as_run.run.mode = run->run.mode == dds::RunMode::kRealtime ? core::RunMode::kRealtime
-                                                               : core::RunMode::kLockstep;
-    as_run.run.time_scale = run->run.time_scale;
     try {
-      runtime::ValidateFleetAgainst(*fleet, as_run);
+      runtime::ValidateFleetAgainst(*fleet, dds::ScenarioAsRun(*run));
     } catch (const core::ScenarioError& e) {
       status.Publish(msg::PROCESS_FAILED, "the fleet file does not fit the run");
       LogError(std::string("the fleet file does not fit run ") + std::to_string(run->run.run_id) +
