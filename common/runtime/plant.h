@@ -16,6 +16,7 @@
 
 #include "common/core/scenario.h"
 #include "common/core/speed_limits.h"
+#include "common/runtime/arc_motion.h"
 
 namespace mocam::runtime {
 
@@ -66,13 +67,7 @@ class SimulatedUnicycle final : public Plant {
   double Heading() const override { return heading_; }
   void Command(const Vec2& velocity, double dt_s) override {
     command_ = core::UnicycleCommandFor(velocity, heading_, look_ahead_);
-    const double turn = command_.omega * dt_s;
-    // The chord of the arc, v dt sinc(ω dt / 2) along ψ + ω dt / 2: exact for every ω, and
-    // free of the 1/ω of the textbook form as ω → 0.
-    const double half = 0.5 * turn;
-    const double sinc = std::abs(half) < 1e-4 ? 1.0 - half * half / 6.0 : std::sin(half) / half;
-    axle_ += (command_.v * dt_s * sinc) * core::UnitVector(heading_ + half);
-    heading_ += turn;
+    MoveOnArc(command_.v, command_.omega, dt_s, &axle_, &heading_);
   }
   /// The simulated plant is its own measurement: always fresh.
   bool Fresh(std::string* /*why*/) const override { return true; }
