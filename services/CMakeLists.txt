@@ -10,7 +10,7 @@ add_executable(mocam ${MOCAM_CLI_SOURCES})
 target_include_directories(mocam PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(mocam PRIVATE mocam_core mocam_io mocam_launcher mocam_log CLI11::CLI11 nlohmann_json::nlohmann_json mocam_warnings)
 
-# The DDS services (coordinator, agent, recorder, driver): a library of thin shells around
+# The DDS services (coordinator, agent, recorder, robot): a library of thin shells around
 # common/runtime and common/core, without CLI11 (they take plain option structs,
 # services/cli/dds_options.h). Their sub-commands (services/dds/commands.cc) and the DDS
 # options of the command line (services/cli/dds_options.cc) are compiled into the binary itself.

@@ -35,8 +35,7 @@ struct ControlInput {
 };
 
 /// Scales `u` uniformly so that |u| ≤ max_speed (no change when absent or already within). For a
-/// point driven at a given velocity (runtime::DrivenPointMass); the law's limits are the scales
-/// of RobotInput.
+/// point driven at a given velocity; the law's limits are the scales of RobotInput.
 Vec2 ApplySpeedLimit(const Vec2& u, const std::optional<double>& max_speed);
 
 /// Control input of `robot` from ∇_z L (`grad` as from LyapunovFunction: exact entries for the

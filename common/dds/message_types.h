@@ -38,6 +38,14 @@ template <>
 struct MessageTraits<geometry_msgs::msg::PoseStamped> {
   using PubSubType = geometry_msgs::msg::PoseStampedPubSubType;
 };
+template <>
+struct MessageTraits<geometry_msgs::msg::TwistStamped> {
+  using PubSubType = geometry_msgs::msg::TwistStampedPubSubType;
+};
+template <>
+struct MessageTraits<nav_msgs::msg::Odometry> {
+  using PubSubType = nav_msgs::msg::OdometryPubSubType;
+};
 
 /// A generated PubSubType whose getKey may be called from several threads at once.
 ///

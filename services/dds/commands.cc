@@ -1,5 +1,5 @@
-// The DDS sub-commands of mocam: coordinator, agent, recorder. Compiled into the mocam binary
-// (not a library) so that their static registrations are kept by the linker.
+// The DDS sub-commands of mocam: coordinator, agent, recorder, robot. Compiled into the mocam
+// binary (not a library) so that their static registrations are kept by the linker.
 
 #include <functional>
 #include <iostream>
@@ -12,8 +12,8 @@
 #include "services/cli/log_option.h"
 #include "services/dds/agent_service.h"
 #include "services/dds/coordinator_service.h"
-#include "services/dds/driver_service.h"
 #include "services/dds/recorder_service.h"
+#include "services/dds/robot_service.h"
 
 namespace mocam::cli {
 namespace {
@@ -95,27 +95,28 @@ std::function<int()> SetupAgent(CLI::App& app) {
   };
 }
 
-std::function<int()> SetupDriver(CLI::App& app) {
-  auto o = std::make_shared<services::DriverOptions>();
-  app.add_option("--id", o->robot_id, "robot id whose cmd_vel it obeys and whose pose it publishes")
+std::function<int()> SetupRobot(CLI::App& app) {
+  auto o = std::make_shared<services::RobotOptions>();
+  app.add_option("--id", o->robot_id,
+                 "robot id whose commands it obeys and whose pose it publishes")
       ->required();
+  app.add_option("--fleet", o->fleet_file,
+                 "fleet file: the robot's topics, types, frames and simulated body (default: "
+                 "Twist in the world frame on /mocam/robot/ID/cmd_vel, PoseStamped in 'world' "
+                 "on /mocam/robot/ID/pose)");
   auto x = std::make_shared<double>(0.0);
   auto y = std::make_shared<double>(0.0);
+  auto heading = std::make_shared<double>(0.0);
   CLI::Option* ox = app.add_option("--x", *x,
-                                   "start position x, m, world (with --y; default: "
-                                   "from the published scenario or the run)");
+                                   "start position x, m, world (with --y; default: from the "
+                                   "run under way or the published scenario)");
   CLI::Option* oy = app.add_option("--y", *y, "start position y, m, world (with --x)");
-  app.add_option("--rate", o->rate_hz, "pose publication rate, Hz (default 50)")
-      ->check(CLI::Range(0.1, 1000.0));
-  app.add_option("--lag-s", o->lag_s,
-                 "first-order lag time constant of the velocity, s (default 0: none)")
-      ->check(CLI::Range(0.0, 60.0));
-  app.add_option("--max-speed", o->max_speed, "speed limit, m/s (default 0: none)")
-      ->check(CLI::NonNegativeNumber);
-  auto cmd_timeout = std::make_shared<int>(500);
-  app.add_option("--cmd-timeout-ms", *cmd_timeout,
-                 "stop when no command arrived for this long, ms (default 500; 0: never)")
-      ->check(CLI::Range(0, 600000));
+  CLI::Option* oh =
+      app.add_option("--heading", *heading, "start heading, rad, world (with --x --y; default 0)");
+  auto rate = std::make_shared<double>(50.0);
+  CLI::Option* orate =
+      app.add_option("--rate", *rate, "pose publication rate, Hz (default: simulated.rate_hz, 50)")
+          ->check(CLI::Range(0.1, 1000.0));
   auto timeout = std::make_shared<int>(120);
   app.add_option("--scenario-timeout", *timeout,
                  "without --x/--y: seconds to wait for the scenario")
@@ -123,13 +124,14 @@ std::function<int()> SetupDriver(CLI::App& app) {
   services::AddDdsOptions(app, &o->dds);
   auto level = std::make_shared<std::string>();
   AddLogLevelOption(app, level.get());
-  return [o, x, y, ox, oy, cmd_timeout, timeout, level] {
+  return [o, x, y, heading, rate, ox, oy, oh, orate, timeout, level] {
     if (!services::CheckRobotIdOption(o->robot_id)) return int{kExitBadInput};
     if (ox->count() > 0) o->x = *x;
     if (oy->count() > 0) o->y = *y;
-    o->command_timeout = std::chrono::milliseconds(*cmd_timeout);
+    if (oh->count() > 0) o->heading = *heading;
+    if (orate->count() > 0) o->rate_hz = *rate;
     o->scenario_timeout = std::chrono::seconds(*timeout);
-    return Guarded("driver", o->robot_id, *level, [&] { return services::RunDriver(*o); });
+    return Guarded("robot", o->robot_id, *level, [&] { return services::RunRobot(*o); });
   };
 }
 
@@ -156,10 +158,10 @@ const RegisterCommand kCoordinator{
 const RegisterCommand kAgent{{"agent",
                               "One robot as its own process: its share of controller (6) over DDS",
                               41, SetupAgent}};
-const RegisterCommand kDriver{
-    {"driver",
-     "A simulated robot driver: obeys a robot's cmd_vel, publishes its pose (DDS, --plant driver)",
-     43, SetupDriver}};
+const RegisterCommand kRobot{
+    {"robot",
+     "A simulated ROS 2 robot: obeys its command topic, publishes its pose (DDS, docs/ROBOTS.md)",
+     43, SetupRobot}};
 const RegisterCommand kRecorder{
     {"recorder", "Record every robot's state into trace.csv, summary.json and figures (DDS)", 42,
      SetupRecorder}};

@@ -149,10 +149,10 @@ mocam_integration_test(coordinator_bad_scenario SCRIPT coordinator_bad_scenario.
   ARGS ${S}/paper-scenario-1.yaml)
 
 # The robot driver seam (docs/DDS.md, "Robot drivers"): the shadowee's agent with --plant driver
-# and `mocam driver` as its robot; the driver is killed mid-run and restarted. Domain 231, fixed
-# (230: tests/dds/driver_plant_test; 232, the port formula's last domain, did not work:
-# "Calculated port number is too high").
+# and `mocam robot` (no fleet file: the default interface) as its robot; the robot is killed
+# mid-run and restarted. Domain 231, fixed (230: tests/dds/driver_plant_test; 232, the port
+# formula's last domain, did not work: "Calculated port number is too high").
 set(MOCAM_IT_DOMAIN 230)
-mocam_integration_test(driver_plant_realtime SCRIPT driver_run.sh
+mocam_integration_test(robot_driver_realtime SCRIPT robot_run.sh
   ARGS ${S}/paper-scenario-2.yaml prey --time-scale 5 --rate 50
-  ENV KILL_DRIVER=1 MOCAM_RELIABILITY_DIR=${MOCAM_RELIABILITY_DIR})
+  ENV KILL_ROBOT=1 MOCAM_RELIABILITY_DIR=${MOCAM_RELIABILITY_DIR})

@@ -1,6 +1,6 @@
 // The plant seam (common/runtime/plant.h): the freshness rule of a measured plant, the real-time
-// agent holding still while its own plant is not fresh, and the point mass of the simulated
-// robot driver (common/runtime/driven_point_mass.h).
+// agent holding still while its own plant is not fresh. The bodies of `mocam robot` are tested
+// in robot_models_test.
 
 #include "common/runtime/plant.h"
 
@@ -8,7 +8,6 @@
 
 #include <cmath>
 
-#include "common/runtime/driven_point_mass.h"
 #include "common/runtime/realtime_agent.h"
 #include "tests/support/paper_scenarios.h"
 
@@ -147,76 +146,6 @@ TEST(RealtimeAgentPlantTest, HoldsWithThePlantsReasonWhileNotFreshAndResumes) {
   EXPECT_FALSE(tick.holding);
   EXPECT_EQ(tick.reason, "");
   EXPECT_GT(plant.last_command_.norm(), 0.0);
-}
-
-TEST(DrivenPointMassTest, WithoutLagMovesExactlyAsCommanded) {
-  DrivenPointMass body({1, 2}, {});
-  EXPECT_EQ(body.position(), Vec2(1, 2));
-  ASSERT_TRUE(body.SetCommand({0.5, -1.0}, 0.0));
-  body.Advance(0.1, 0.1);
-  EXPECT_NEAR(body.position().x(), 1.05, 1e-12);
-  EXPECT_NEAR(body.position().y(), 1.9, 1e-12);
-  EXPECT_EQ(body.velocity(), Vec2(0.5, -1.0));
-  EXPECT_FALSE(body.SetCommand({std::nan(""), 0.0}, 0.2));  // ignored
-  EXPECT_EQ(body.command(), Vec2(0.5, -1.0));
-}
-
-TEST(DrivenPointMassTest, SpeedLimitScalesTheCommandUniformly) {
-  DrivenPointMass::Options o;
-  o.max_speed = 1.0;
-  DrivenPointMass body({0, 0}, o);
-  body.SetCommand({3.0, 4.0}, 0.0);
-  EXPECT_NEAR(body.command().x(), 0.6, 1e-12);
-  EXPECT_NEAR(body.command().y(), 0.8, 1e-12);
-  body.SetCommand({0.3, 0.4}, 0.0);  // under the limit: unchanged
-  EXPECT_EQ(body.command(), Vec2(0.3, 0.4));
-}
-
-TEST(DrivenPointMassTest, LagIsIntegratedExactlyWhateverTheStep) {
-  DrivenPointMass::Options o;
-  o.lag_s = 0.2;
-  DrivenPointMass coarse({0, 0}, o);
-  DrivenPointMass fine({0, 0}, o);
-  coarse.SetCommand({1.0, 0.0}, 0.0);
-  fine.SetCommand({1.0, 0.0}, 0.0);
-  coarse.Advance(0.4, 0.4);
-  for (int i = 1; i <= 400; ++i) fine.Advance(i * 0.001, 0.001);
-  // v(t) = 1 − e^{−t/τ}; x(t) = t − τ (1 − e^{−t/τ}).
-  const double v = 1.0 - std::exp(-2.0);
-  const double x = 0.4 - 0.2 * (1.0 - std::exp(-2.0));
-  EXPECT_NEAR(coarse.velocity().x(), v, 1e-12);
-  EXPECT_NEAR(coarse.position().x(), x, 1e-12);
-  EXPECT_NEAR(fine.velocity().x(), v, 1e-9);
-  EXPECT_NEAR(fine.position().x(), x, 1e-9);
-  EXPECT_EQ(coarse.position().y(), 0.0);
-}
-
-TEST(DrivenPointMassTest, WatchdogStopsTheRobotWhenCommandsStop) {
-  DrivenPointMass::Options o;
-  o.command_timeout_s = 0.5;
-  DrivenPointMass body({0, 0}, o);
-  body.SetCommand({1.0, 0.0}, 0.0);
-  body.Advance(0.5, 0.5);  // exactly at the timeout: still moving
-  EXPECT_NEAR(body.position().x(), 0.5, 1e-12);
-  EXPECT_FALSE(body.timed_out());
-  body.Advance(0.6, 0.1);  // past it: stopped
-  EXPECT_TRUE(body.timed_out());
-  EXPECT_NEAR(body.position().x(), 0.5, 1e-12);
-  EXPECT_EQ(body.velocity(), Vec2(0, 0));
-  body.SetCommand({0.0, 2.0}, 0.7);  // a new command moves it again
-  EXPECT_FALSE(body.timed_out());
-  body.Advance(0.8, 0.1);
-  EXPECT_NEAR(body.position().y(), 0.2, 1e-12);
-}
-
-TEST(DrivenPointMassTest, RejectsBadOptions) {
-  DrivenPointMass::Options o;
-  o.lag_s = -1;
-  EXPECT_THROW(DrivenPointMass({0, 0}, o), std::invalid_argument);
-  o.lag_s = 0;
-  o.max_speed = std::nan("");
-  EXPECT_THROW(DrivenPointMass({0, 0}, o), std::invalid_argument);
-  EXPECT_THROW(DrivenPointMass({std::nan(""), 0}, {}), std::invalid_argument);
 }
 
 }  // namespace
