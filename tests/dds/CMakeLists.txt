@@ -46,3 +46,10 @@ add_dependencies(multiprocess_test dds_test_child)
 # The robot driver seam (services/dds/driver_plant.h): domain 230.
 mocam_add_test(driver_plant_test SOURCES driver_plant_test.cc
                LIBS mocam_dds_test_support mocam_services LABELS dds)
+
+# `mocam robot --fleet` speaks its fleet entry's topics, types and frames (the mocam binary as a
+# child process): domain 176.
+mocam_add_test(robot_service_test SOURCES robot_service_test.cc
+               LIBS mocam_dds_test_support mocam_runtime LABELS dds)
+target_compile_definitions(robot_service_test PRIVATE MOCAM_BINARY="$<TARGET_FILE:mocam>")
+add_dependencies(robot_service_test mocam)
