@@ -29,7 +29,7 @@ template <>
 struct MessageTraits<msg::ProcessStatus> {
   using PubSubType = msg::ProcessStatusPubSubType;
 };
-// The robot driver seam: ROS 2's own messages (idl/mocam.idl).
+// ROS 2 robots: ROS 2's own messages (idl/mocam.idl).
 template <>
 struct MessageTraits<geometry_msgs::msg::Twist> {
   using PubSubType = geometry_msgs::msg::TwistPubSubType;

@@ -67,7 +67,7 @@ echo "$initial"
 grep -q "holonomic, commands geometry_msgs/msg/Twist on /mocam/robot/$robot/cmd_vel (world frame)" \
   "$WORK/robot.log" || fail "the robot does not speak the default interface"
 wait_log robot "first command received" 60
-wait_log "agent_$robot" "plant: the driver of $robot" 10
+wait_log "agent_$robot" "plant ros2 for $robot (holonomic): command /mocam/robot/$robot/cmd_vel" 10
 robot_log=robot
 
 if [[ ${KILL_ROBOT:-0} == 1 ]]; then
@@ -76,9 +76,9 @@ if [[ ${KILL_ROBOT:-0} == 1 ]]; then
   resumed_before=$(count_resumed)
   kill_hard robot
   echo "killed the robot $robot at $KILLED_AT"
-  t_hold=$(wait_log_time "agent_$robot" "holding: pose from the driver of $robot is [0-9]+ ms old" 10)
+  t_hold=$(wait_log_time "agent_$robot" "holding: pose of $robot on /mocam/robot/$robot/pose is [0-9]+ ms old" 10)
   figure hold_after_kill_ms "$(ms_between "$KILLED_AT" "$t_hold")"
-  grep -h "holding: pose from the driver" "$WORK/agent_$robot.log" | tail -n 1
+  grep -h "holding: pose of $robot" "$WORK/agent_$robot.log" | tail -n 1
   sleep 1  # the robot is down for a while; the agent keeps holding
   (($(count_resumed) == resumed_before)) || fail "the agent resumed without its robot"
   start robot_restarted "$MOCAM" robot --id "$robot"
