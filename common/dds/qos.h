@@ -98,13 +98,13 @@ TopicQos StatusQos(std::optional<ProcessRole> writer_role);
 /// starts or restarts is never handed an old command; reliable on the writer so that it matches
 /// ROS 2 subscribers of either reliability (ROS 2 default QoS is reliable, volatile). No
 /// deadline or liveliness: a ROS 2 subscription requests none, and a driver must stop on its own
-/// when commands stop (`mocam driver --cmd-timeout-ms`).
+/// when commands stop (`mocam robot`: the fleet's simulated.cmd_timeout_ms).
 TopicQos CmdVelQos();
 
 /// rt/mocam/robot/<id>/pose (robot driver → agent): ROS 2 sensor-data QoS, best effort, volatile,
 /// keep last 5: the newest pose, never one held back behind a lost one. The reader requests no
 /// deadline: a ROS 2 publisher offers none by default, and a requested deadline would not match
-/// it (DEADLINE is request-offered: offered ≤ requested). The writer (`mocam driver`) offers
+/// it (DEADLINE is request-offered: offered ≤ requested). The writer (`mocam robot`) offers
 /// `writer_deadline` (zero: none), so that a driver that falls behind its rate reports it.
 /// A silent driver is noticed by the agent from the age of the last pose it received
 /// (services::DriverPlant::Fresh), which works with any publisher.

@@ -155,16 +155,27 @@ void Fill(geometry_msgs::msg::Pose* out, const Pose2& pose) {
 /// Publishes the measured pose as the configured type.
 class PoseWriter {
  public:
+  /// Offers `deadline` and logs (at most once a second) when it misses it: a robot that falls
+  /// behind its rate.
   PoseWriter(const std::shared_ptr<dds::Participant>& participant,
              const runtime::PoseSource& source, milliseconds deadline)
       : source_(source) {
     const auto qos = dds::MeasuredPoseQos(deadline).writer;
     const std::string topic = runtime::DdsTopicOf(source.topic);
+    auto missed = [this](const eprosima::fastdds::dds::OfferedDeadlineMissedStatus& s) {
+      log::Limited(deadline_log_, log::Level::kWarn,
+                   "pose deadline missed " + std::to_string(s.total_count) + " time(s)");
+    };
     if (source.type == PoseType::kPoseStamped) {
-      pose_stamped_ =
-          std::make_unique<dds::Writer<geometry_msgs::msg::PoseStamped>>(participant, topic, qos);
+      dds::Writer<geometry_msgs::msg::PoseStamped>::Callbacks callbacks;
+      callbacks.on_deadline_missed = missed;
+      pose_stamped_ = std::make_unique<dds::Writer<geometry_msgs::msg::PoseStamped>>(
+          participant, topic, qos, std::move(callbacks));
     } else {
-      odometry_ = std::make_unique<dds::Writer<nav_msgs::msg::Odometry>>(participant, topic, qos);
+      dds::Writer<nav_msgs::msg::Odometry>::Callbacks callbacks;
+      callbacks.on_deadline_missed = missed;
+      odometry_ = std::make_unique<dds::Writer<nav_msgs::msg::Odometry>>(participant, topic, qos,
+                                                                         std::move(callbacks));
     }
   }
 
@@ -189,6 +200,7 @@ class PoseWriter {
 
  private:
   runtime::PoseSource source_;
+  log::RateLimiter deadline_log_{std::chrono::seconds(1)};  // before the writers that use it
   std::unique_ptr<dds::Writer<geometry_msgs::msg::PoseStamped>> pose_stamped_;
   std::unique_ptr<dds::Writer<nav_msgs::msg::Odometry>> odometry_;
 };
