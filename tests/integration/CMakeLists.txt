@@ -155,8 +155,9 @@ mocam_integration_test(coordinator_bad_scenario SCRIPT coordinator_bad_scenario.
 # mid-run and restarted. Domain 231, fixed (230: tests/dds/driver_plant_test; 232, the port
 # formula's last domain, did not work: "Calculated port number is too high").
 set(MOCAM_IT_DOMAIN 230)
+# Time scale 1 (a ROS 2 plant refuses any other): a scenario that converges in about 25 s.
 mocam_integration_test(robot_driver_realtime SCRIPT robot_run.sh
-  ARGS ${S}/paper-scenario-2.yaml prey --time-scale 5 --rate 50
+  ARGS ${T}/ros2-hunter-short.yaml prey
   ENV KILL_ROBOT=1 MOCAM_RELIABILITY_DIR=${MOCAM_RELIABILITY_DIR})
 
 # A ROS 2 robot's agent ended by SIGTERM or SIGINT mid-run: the last command on its topic is zero

@@ -44,7 +44,7 @@ start lockstep_coordinator "$MOCAM" coordinator "$scenario" --mode lockstep --no
 start lockstep_agent "$MOCAM" agent --id "$robot" --plant driver
 wait_for lockstep_agent 60
 ((STATUS == 2)) || fail "--plant driver in a lock-step run: exit $STATUS, expected 2"
-grep -q -- "--plant driver needs a real-time run" "$WORK/lockstep_agent.log" ||
+grep -q -- "--plant driver: robot $robot is plant ros2, which needs a real-time run" "$WORK/lockstep_agent.log" ||
   fail "no clear error for --plant driver in a lock-step run"
 kill -TERM "$(pid_of lockstep_coordinator)"
 wait_for lockstep_coordinator 30
@@ -67,7 +67,7 @@ echo "$initial"
 grep -q "holonomic, commands geometry_msgs/msg/Twist on /mocam/robot/$robot/cmd_vel (world frame)" \
   "$WORK/robot.log" || fail "the robot does not speak the default interface"
 wait_log robot "first command received" 60
-wait_log "agent_$robot" "plant ros2 for $robot (holonomic): command /mocam/robot/$robot/cmd_vel" 10
+wait_log "agent_$robot" "plant ros2 for $robot .holonomic.: command /mocam/robot/$robot/cmd_vel" 10
 robot_log=robot
 
 if [[ ${KILL_ROBOT:-0} == 1 ]]; then
