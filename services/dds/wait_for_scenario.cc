@@ -26,6 +26,14 @@ std::optional<dds::ScenarioAndRun> WaitForScenario(Inbox* inbox,
           core::ValidateScenario(run.scenario);
           const std::vector<std::string> errors = dds::ValidateRunSettings(run.run);
           if (!errors.empty()) throw std::invalid_argument(errors.front());
+          // The message carries the run's settings apart from the scenario; checks of the
+          // scenario's run block (runtime::ValidateFleetAgainst) must see the run as it is.
+          run.scenario.run.mode = run.run.mode == dds::RunMode::kRealtime
+                                      ? core::RunMode::kRealtime
+                                      : core::RunMode::kLockstep;
+          run.scenario.run.control_rate_hz = run.run.control_rate_hz;
+          run.scenario.run.time_scale = run.run.time_scale;
+          run.scenario.run.stale_timeout_ms = static_cast<int>(run.run.stale_timeout.count());
           found = std::move(run);
         } catch (const std::exception& error) {
           LogWarn(std::string("rejected a scenario sample: ") + error.what());

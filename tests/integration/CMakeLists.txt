@@ -168,3 +168,13 @@ foreach(signal TERM INT)
   mocam_integration_test(ros2_agent_sig${signal} SCRIPT ros2_agent_signal.sh
     ARGS ${S}/paper-scenario-2.yaml prey 0 25 ${signal} --rate 50)
 endforeach()
+
+# Mixed teams from a fleet file, each ROS 2 robot behind `mocam robot --fleet` (docs/ROBOTS.md):
+# paper scenario 2 with the hunter a differential drive on TwistStamped/Odometry (the deploy
+# fleet file, on a copy of the scenario whose prey's target is nearer: about 25 s of wall clock).
+# Domains 140.., fixed.
+set(MOCAM_IT_DOMAIN 139)
+mocam_integration_test(fleet_unicycle_hunter_ros2 SCRIPT fleet_team_run.sh
+  ARGS ${T}/ros2-hunter-short.yaml
+       ${PROJECT_SOURCE_DIR}/deploy/fleets/paper-scenario-2-unicycle-hunter.fleet.yaml hunter:body
+  ENV EXPECT_LIMITS_HELD=1)
