@@ -171,10 +171,14 @@ endforeach()
 
 # Mixed teams from a fleet file, each ROS 2 robot behind `mocam robot --fleet` (docs/ROBOTS.md):
 # paper scenario 2 with the hunter a differential drive on TwistStamped/Odometry (the deploy
-# fleet file, on a copy of the scenario whose prey's target is nearer: about 25 s of wall clock).
-# Domains 140.., fixed.
+# fleet file, on a copy of the scenario whose prey's target is nearer: about 25 s of wall clock);
+# a five-robot team with two ROS 2 robots of different interfaces (TwistStamped/Odometry body,
+# Twist/PoseStamped world in a turned frame), the others sim (about 41 s). Domains 140, 141.
 set(MOCAM_IT_DOMAIN 139)
 mocam_integration_test(fleet_unicycle_hunter_ros2 SCRIPT fleet_team_run.sh
   ARGS ${T}/ros2-hunter-short.yaml
        ${PROJECT_SOURCE_DIR}/deploy/fleets/paper-scenario-2-unicycle-hunter.fleet.yaml hunter:body
+  ENV EXPECT_LIMITS_HELD=1)
+mocam_integration_test(fleet_mixed_team_two_ros2 SCRIPT fleet_team_run.sh
+  ARGS ${T}/mixed-team-short.yaml ${T}/mixed-team-short.fleet.yaml hunter_a1:body hunter_a2:world
   ENV EXPECT_LIMITS_HELD=1)
