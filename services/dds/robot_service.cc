@@ -73,7 +73,7 @@ std::optional<msg::RobotState> LatestAgentState(
 /// scenario's initial position. A unicycle's state is its control point: its axle lies ℓ
 /// behind.
 Pose2 StartFromRun(const std::shared_ptr<dds::Participant>& participant,
-                   const dds::ScenarioAndRun& run, int robot, const std::string& id, Model model) {
+                   const dds::ScenarioAndRun& run, int robot, const std::string& id) {
   const core::RobotBody body = core::BodyOf(run.scenario, robot);
   std::vector<core::Vec2> z;
   core::RobotPositions(run.scenario, core::InitialState(run.scenario), &z);
@@ -90,9 +90,9 @@ Pose2 StartFromRun(const std::shared_ptr<dds::Participant>& participant,
   } else {
     Log("no state of " + id + " from its agent: starting at the scenario's initial position");
   }
-  if (model == Model::kDifferentialDrive && body.unicycle != nullptr) {
-    return runtime::AxleOf(point, heading, body.unicycle->look_ahead);
-  }
+  // The published pose is the axle's, whose control point the agent computes (an observed
+  // unicycle's path, too, is its axle's).
+  if (body.unicycle != nullptr) return runtime::AxleOf(point, heading, body.unicycle->look_ahead);
   return Pose2{point.x(), point.y(), heading};
 }
 
@@ -318,7 +318,7 @@ int RunRobot(const RobotOptions& options, const runtime::FleetRobot& robot,
         return 2;
       }
     }
-    start = StartFromRun(participant, *run, index, options.robot_id, model);
+    start = StartFromRun(participant, *run, index, options.robot_id);
   }
 
   std::mutex mutex;  // watchdog, counters: the command callback and the loop
