@@ -187,3 +187,11 @@ mocam_integration_test(fleet_unicycle_hunter_ros2 SCRIPT fleet_team_run.sh
 mocam_integration_test(fleet_mixed_team_two_ros2 SCRIPT fleet_team_run.sh
   ARGS ${T}/mixed-team-short.yaml ${T}/mixed-team-short.fleet.yaml hunter_a1:body hunter_a2:world
   ENV EXPECT_LIMITS_HELD=1)
+# The same two teams from one command, `mocam run --fleet --simulate-robots`. Domains 142, 143.
+mocam_integration_test(run_fleet_unicycle_hunter_ros2 SCRIPT fleet_team_run.sh
+  ARGS ${T}/ros2-hunter-short.yaml
+       ${PROJECT_SOURCE_DIR}/deploy/fleets/paper-scenario-2-unicycle-hunter.fleet.yaml hunter:body
+  ENV VIA_RUN=1 EXPECT_LIMITS_HELD=1)
+mocam_integration_test(run_fleet_mixed_team_two_ros2 SCRIPT fleet_team_run.sh
+  ARGS ${T}/mixed-team-short.yaml ${T}/mixed-team-short.fleet.yaml hunter_a1:body hunter_a2:world
+  ENV VIA_RUN=1 EXPECT_LIMITS_HELD=1)
