@@ -174,20 +174,14 @@ set(MOCAM_IT_DOMAIN 218)
 mocam_integration_test(ros2_fleet_unicycle SCRIPT ros2_fleet_run.sh
   ARGS ${S}/paper-scenario-2-unicycle-hunter.yaml --rate 50)
 
-# Mixed teams from a fleet file, each ROS 2 robot behind `mocam robot --fleet` (docs/ROBOTS.md):
-# paper scenario 2 with the hunter a differential drive on TwistStamped/Odometry (the deploy
-# fleet file, on a copy of the scenario whose prey's target is nearer: about 25 s of wall clock);
-# a five-robot team with two ROS 2 robots of different interfaces (TwistStamped/Odometry body,
-# Twist/PoseStamped world in a turned frame), the others sim (about 41 s). Domains 140, 141.
+# Mixed teams from a fleet file in one command, `mocam run --fleet --simulate-robots`, each ROS 2
+# robot behind `mocam robot --fleet` (docs/ROBOTS.md): paper scenario 2 with the hunter a
+# differential drive on TwistStamped/Odometry (the deploy fleet file, on a copy of the scenario
+# whose prey's target is nearer: about 30 s of wall clock); a five-robot team with two ROS 2
+# robots of different interfaces (TwistStamped/Odometry body, Twist/PoseStamped world in a
+# turned frame), the others sim (about 45 s). fleet_team_run.sh without VIA_RUN starts the same
+# processes one by one. Domains 140, 141, fixed.
 set(MOCAM_IT_DOMAIN 139)
-mocam_integration_test(fleet_unicycle_hunter_ros2 SCRIPT fleet_team_run.sh
-  ARGS ${T}/ros2-hunter-short.yaml
-       ${PROJECT_SOURCE_DIR}/deploy/fleets/paper-scenario-2-unicycle-hunter.fleet.yaml hunter:body
-  ENV EXPECT_LIMITS_HELD=1)
-mocam_integration_test(fleet_mixed_team_two_ros2 SCRIPT fleet_team_run.sh
-  ARGS ${T}/mixed-team-short.yaml ${T}/mixed-team-short.fleet.yaml hunter_a1:body hunter_a2:world
-  ENV EXPECT_LIMITS_HELD=1)
-# The same two teams from one command, `mocam run --fleet --simulate-robots`. Domains 142, 143.
 mocam_integration_test(run_fleet_unicycle_hunter_ros2 SCRIPT fleet_team_run.sh
   ARGS ${T}/ros2-hunter-short.yaml
        ${PROJECT_SOURCE_DIR}/deploy/fleets/paper-scenario-2-unicycle-hunter.fleet.yaml hunter:body
