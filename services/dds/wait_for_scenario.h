@@ -14,7 +14,8 @@ namespace mocam::services {
 
 /// Waits for a valid scenario (converted and checked with core::ValidateScenario); a bad one is
 /// logged and ignored. The scenario's run block is set to the run's settings (mode, rate, time
-/// scale, stale timeout: what the coordinator runs, command-line overrides included). Other events that arrive meanwhile are appended to `pending` in order.
+/// scale, stale timeout: what the coordinator runs, command-line overrides included). Other
+/// events that arrive meanwhile are appended to `pending` in order.
 /// nullopt on timeout or a stop signal.
 std::optional<dds::ScenarioAndRun> WaitForScenario(Inbox* inbox,
                                                    std::chrono::steady_clock::time_point deadline,
