@@ -25,7 +25,7 @@
 namespace mocam::log {
 
 struct Options {
-  /// "agent", "coordinator", "recorder", "driver", "mocam run".
+  /// "agent", "coordinator", "recorder", "robot", "mocam run".
   std::string role;
   /// The instance, e.g. the robot id of an agent or a driver; empty for a role with one process
   /// per run. The prefix is "[role/id] ", or "[role] " without an id.

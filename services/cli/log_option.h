@@ -1,7 +1,7 @@
 #pragma once
 
 /// @file
-/// `--log-level LEVEL` on the command line of every role (coordinator, agent, recorder, driver,
+/// `--log-level LEVEL` on the command line of every role (coordinator, agent, recorder, robot,
 /// run), validated strictly: any other word is a bad command line (exit status 2, CLI11 names
 /// the option and the value).
 

@@ -27,7 +27,7 @@ if(TARGET mocam_dds)
   mocam_log_level_test(cli.log_level.bad.agent bad "agent|--id|prey|--log-level|bogus")
   mocam_log_level_test(cli.log_level.bad.recorder bad
     "recorder|--out|@WORK@/out|--log-level|bogus")
-  mocam_log_level_test(cli.log_level.bad.driver bad "driver|--id|prey|--log-level|bogus")
+  mocam_log_level_test(cli.log_level.bad.robot bad "robot|--id|prey|--log-level|bogus")
   mocam_log_level_test(cli.log_level.bad_case bad "agent|--id|prey|--log-level|INFO")
 endif()
 foreach(level error off)
