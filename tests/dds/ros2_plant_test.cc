@@ -27,7 +27,7 @@ namespace {
 
 using std::chrono::milliseconds;
 
-/// This test's domain (tests/integration/driver_run.sh uses 231; 232, the port formula's last
+/// This test's domain (tests/integration/robot_run.sh uses 231; 232, the port formula's last
 /// domain, did not work: "Calculated port number is too high").
 constexpr int kDomainRos2Plant = 230;
 

@@ -160,14 +160,15 @@ mocam_integration_test(t_max_not_converged_lockstep SCRIPT t_max_not_converged.s
 mocam_integration_test(coordinator_bad_scenario SCRIPT coordinator_bad_scenario.sh
   ARGS ${S}/paper-scenario-1.yaml)
 
-# The ROS 2 robot seam (docs/DDS.md, "Robot drivers"): the shadowee's agent with --plant driver
-# and `mocam driver` as its robot, at time scale 1 (paper scenario 2 converges at t = 82 s); the
-# driver is killed mid-run and restarted. Domain 231, fixed (230: tests/dds/ros2_plant_test; 232, the port formula's last domain, did not work:
-# "Calculated port number is too high").
+# The robot driver seam (docs/DDS.md, "Robot drivers"): the shadowee's agent with --plant driver
+# and `mocam robot` (no fleet file: the default interface) as its robot; the robot is killed
+# mid-run and restarted. Domain 231, fixed (230: tests/dds/driver_plant_test; 232, the port
+# formula's last domain, did not work: "Calculated port number is too high").
 set(MOCAM_IT_DOMAIN 230)
-mocam_integration_test(driver_plant_realtime SCRIPT driver_run.sh
-  ARGS ${S}/paper-scenario-2.yaml prey --time-scale 1 --rate 50
-  ENV KILL_DRIVER=1 MOCAM_RELIABILITY_DIR=${MOCAM_RELIABILITY_DIR})
+# Time scale 1 (a ROS 2 plant refuses any other): a scenario that converges in about 25 s.
+mocam_integration_test(robot_driver_realtime SCRIPT robot_run.sh
+  ARGS ${T}/ros2-hunter-short.yaml prey
+  ENV KILL_ROBOT=1 MOCAM_RELIABILITY_DIR=${MOCAM_RELIABILITY_DIR})
 
 # A ROS 2 robot's agent ended by SIGTERM or SIGINT mid-run: the last command on its topic is zero
 # (docs/DDS.md, "Robot drivers", safety); first, a ROS 2 plant at time scale 5 is refused.
@@ -187,3 +188,19 @@ mocam_integration_test(ros2_fleet_unicycle SCRIPT ros2_fleet_run.sh
 set(MOCAM_IT_DOMAIN 217)
 mocam_integration_test(ros2_observed_prey SCRIPT ros2_observed_run.sh
   ARGS ${S}/paper-scenario-2.yaml --rate 50)
+
+# Mixed teams from a fleet file in one command, `mocam run --fleet --simulate-robots`, each ROS 2
+# robot behind `mocam robot --fleet` (docs/ROBOTS.md): paper scenario 2 with the hunter a
+# differential drive on TwistStamped/Odometry (the deploy fleet file, on a copy of the scenario
+# whose prey's target is nearer: about 30 s of wall clock); a five-robot team with two ROS 2
+# robots of different interfaces (TwistStamped/Odometry body, Twist/PoseStamped world in a
+# turned frame), the others sim (about 45 s). fleet_team_run.sh without VIA_RUN starts the same
+# processes one by one. Domains 140, 141, fixed.
+set(MOCAM_IT_DOMAIN 139)
+mocam_integration_test(run_fleet_unicycle_hunter_ros2 SCRIPT fleet_team_run.sh
+  ARGS ${T}/ros2-hunter-short.yaml
+       ${PROJECT_SOURCE_DIR}/deploy/fleets/paper-scenario-2-unicycle-hunter.fleet.yaml hunter:body
+  ENV VIA_RUN=1 EXPECT_LIMITS_HELD=1)
+mocam_integration_test(run_fleet_mixed_team_two_ros2 SCRIPT fleet_team_run.sh
+  ARGS ${T}/mixed-team-short.yaml ${T}/mixed-team-short.fleet.yaml hunter_a1:body hunter_a2:world
+  ENV VIA_RUN=1 EXPECT_LIMITS_HELD=1)
