@@ -89,13 +89,6 @@ foreach(name paper-scenario-2-unicycle-hunter mixed-team-speed-limits)
   mocam_integration_test(realtime_${test_name}
     ARGS ${S}/${name}.yaml realtime --time-scale 10 --rate 50 ENV EXPECT_LIMITS_HELD=1)
 endforeach()
-# Stalls (docs/MATH.md I): a shadowee boxed by obstacles ends "stalled", in lock-step equal to
-# `mocam simulate` to the bit, and in real time.
-mocam_integration_test(lockstep_stalled SCRIPT stalled_run.sh
-  ARGS ${T}/stalls/boxed-by-obstacles.yaml lockstep)
-mocam_integration_test(realtime_stalled SCRIPT stalled_run.sh
-  ARGS ${T}/stalls/boxed-by-obstacles.yaml realtime --time-scale 5 --rate 50)
-
 # Faults (docs/RELIABILITY.md); figures go to build/reliability/*.tsv.
 set(MOCAM_RELIABILITY_DIR ${CMAKE_BINARY_DIR}/reliability)
 # Both bound how soon the dependent robot notices the loss: alone.
@@ -204,3 +197,12 @@ mocam_integration_test(run_fleet_unicycle_hunter_ros2 SCRIPT fleet_team_run.sh
 mocam_integration_test(run_fleet_mixed_team_two_ros2 SCRIPT fleet_team_run.sh
   ARGS ${T}/mixed-team-short.yaml ${T}/mixed-team-short.fleet.yaml hunter_a1:body hunter_a2:world
   ENV VIA_RUN=1 EXPECT_LIMITS_HELD=1)
+
+# Stalls (docs/MATH.md I): a shadowee boxed by obstacles ends "stalled", in lock-step equal to
+# `mocam simulate` to the bit, and in real time. Domains 210 and 216, fixed.
+set(MOCAM_IT_DOMAIN 209)
+mocam_integration_test(lockstep_stalled SCRIPT stalled_run.sh
+  ARGS ${T}/stalls/boxed-by-obstacles.yaml lockstep)
+set(MOCAM_IT_DOMAIN 215)
+mocam_integration_test(realtime_stalled SCRIPT stalled_run.sh
+  ARGS ${T}/stalls/boxed-by-obstacles.yaml realtime --time-scale 5 --rate 50)
