@@ -65,27 +65,8 @@ class Parser : public StrictYamlReader {
   using StrictYamlReader::StrictYamlReader;
 
   Scenario Parse(const std::string& text) {
-    bool has_document = false;
-    try {
-      has_document = CheckDocuments(text);
-    } catch (const YAML::Exception& e) {
-      Fail(e.mark, "", "", "not valid YAML: " + e.msg);
-    }
-    YAML::Node root;
-    try {
-      root = YAML::Load(text);
-    } catch (const YAML::Exception& e) {
-      Fail(e.mark, "", "", "not valid YAML: " + e.msg);
-    }
-    if (!has_document) {
-      Fail(FirstLine(), "", "",
-           "the file is empty: expected a map with at least the keys version, name and shadowees");
-    }
-    if (root.IsNull()) {
-      Fail(root.Mark(), "", "",
-           "the document is empty (null): expected a map with at least the keys version, name "
-           "and shadowees");
-    }
+    const YAML::Node root =
+        LoadDocument(text, "a map with at least the keys version, name and shadowees");
     try {
       return ParseRoot(root);
     } catch (const YAML::Exception& e) {

@@ -276,4 +276,25 @@ bool StrictYamlReader::Bool(const YAML::Node& n, const std::string& path) const 
   Fail(path, Render(n), "must be true or false");
 }
 
+YAML::Node StrictYamlReader::LoadDocument(const std::string& text,
+                                          const std::string& expected) const {
+  bool has_document = false;
+  try {
+    has_document = CheckDocuments(text);
+  } catch (const YAML::Exception& e) {
+    Fail(e.mark, "", "", "not valid YAML: " + e.msg);
+  }
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    Fail(e.mark, "", "", "not valid YAML: " + e.msg);
+  }
+  if (!has_document) Fail(FirstLine(), "", "", "the file is empty: expected " + expected);
+  if (root.IsNull()) {
+    Fail(root.Mark(), "", "", "the document is empty (null): expected " + expected);
+  }
+  return root;
+}
+
 }  // namespace mocam::core

@@ -65,6 +65,11 @@ class StrictYamlReader {
   /// stall, i.e. a syntax error.
   bool CheckDocuments(const std::string& text) const;
 
+  /// The one document of `text` (CheckDocuments, then YAML::Load), failing on a YAML error, an
+  /// empty file or a null document; `expected` completes the message ("a map with at least the
+  /// key robots").
+  YAML::Node LoadDocument(const std::string& text, const std::string& expected) const;
+
   /// Records that the value at `path` is at `mark`.
   void Record(const std::string& path, const YAML::Mark& mark);
 

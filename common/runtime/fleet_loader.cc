@@ -98,25 +98,7 @@ class FleetParser : public core::StrictYamlReader {
   using core::StrictYamlReader::StrictYamlReader;
 
   void Parse(const std::string& text, Fleet* fleet) {
-    bool has_document = false;
-    try {
-      has_document = CheckDocuments(text);
-    } catch (const YAML::Exception& e) {
-      Fail(e.mark, "", "", "not valid YAML: " + e.msg);
-    }
-    YAML::Node root;
-    try {
-      root = YAML::Load(text);
-    } catch (const YAML::Exception& e) {
-      Fail(e.mark, "", "", "not valid YAML: " + e.msg);
-    }
-    if (!has_document) {
-      Fail(FirstLine(), "", "", "the file is empty: expected a map with at least the key robots");
-    }
-    if (root.IsNull()) {
-      Fail(root.Mark(), "", "",
-           "the document is empty (null): expected a map with at least the key robots");
-    }
+    const YAML::Node root = LoadDocument(text, "a map with at least the key robots");
     try {
       ParseRoot(root, fleet);
     } catch (const YAML::Exception& e) {
