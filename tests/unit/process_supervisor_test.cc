@@ -842,10 +842,9 @@ TEST(RunPlanTest, AFleetGoesToEveryAgentAndStandInsStartBeforeTheAgents) {
                   "--domain", "0", "--profile", "local", "--log-level", "debug"}));
   EXPECT_EQ(plan[4].name, "coordinator");
   // The coordinator announces the fleet's observed shadowees in the scenario it publishes.
-  EXPECT_EQ(plan[4].argv,
-            (Args{"/usr/bin/mocam", "coordinator", "/s/paper.yaml", "--mode", "realtime",
-                  "--fleet", "/f/paper.fleet.yaml", "--domain", "0", "--profile", "local",
-                  "--log-level", "debug"}));
+  EXPECT_EQ(plan[4].argv, (Args{"/usr/bin/mocam", "coordinator", "/s/paper.yaml", "--mode",
+                                "realtime", "--fleet", "/f/paper.fleet.yaml", "--domain", "0",
+                                "--profile", "local", "--log-level", "debug"}));
 
   // Without a profile the stand-in gets none; without stand-ins only the agents change.
   o.profile.clear();
