@@ -127,7 +127,10 @@ SimulationResult SimulateUnrecorded(const Scenario& s) {
 std::vector<fs::path> YamlFiles(const fs::path& dir) {
   std::vector<fs::path> files;
   for (const fs::directory_entry& e : fs::directory_iterator(dir)) {
-    if (e.path().extension() == ".yaml") files.push_back(e.path());
+    const std::string name = e.path().filename().string();
+    // Scenario files only: a fleet file (docs/ROBOTS.md) may sit next to its scenario.
+    const bool fleet = name.size() > 11 && name.compare(name.size() - 11, 11, ".fleet.yaml") == 0;
+    if (e.path().extension() == ".yaml" && !fleet) files.push_back(e.path());
   }
   std::sort(files.begin(), files.end());
   return files;
