@@ -206,3 +206,15 @@ mocam_integration_test(lockstep_stalled SCRIPT stalled_run.sh
 set(MOCAM_IT_DOMAIN 215)
 mocam_integration_test(realtime_stalled SCRIPT stalled_run.sh
   ARGS ${T}/stalls/boxed-by-obstacles.yaml realtime --time-scale 5 --rate 50)
+
+# Observed shadowees (docs/ROBOTS.md): a prey mocam never commands, moved by `mocam robot` on a
+# circle (PoseStamped) and on a lawn-mower path (Odometry in a placed odom frame), chased with the
+# CCL held, from `mocam run --fleet --simulate-robots`. Domains 180 and 199, fixed.
+set(MOCAM_IT_DOMAIN 179)
+mocam_integration_test(run_fleet_observed_prey_circle SCRIPT observed_run.sh
+  ARGS ${T}/observed-prey.yaml ${T}/observed-prey-circle.fleet.yaml prey hunter
+  ENV "PATH_CHECK=circle 2 6 2")
+set(MOCAM_IT_DOMAIN 198)
+mocam_integration_test(run_fleet_observed_prey_lawn_mower SCRIPT observed_run.sh
+  ARGS ${T}/observed-prey.yaml ${T}/observed-prey-lawn-mower.fleet.yaml prey hunter
+  ENV "PATH_CHECK=moved 3")
