@@ -31,8 +31,16 @@ mocam_netns_test(fleet_errors fleet_errors.sh)
 mocam_netns_test(discovery_multicast discovery.sh multicast)
 mocam_netns_test(discovery_peers discovery.sh peers)
 mocam_netns_test(discovery_server discovery.sh server)
-# A mixed team from a fleet file across hosts: a ROS 2 hunter behind its stand-in robot on h3.
-mocam_netns_test(fleet_unicycle_hunter fleet_run.sh)
+# Mixed teams from fleet files across hosts, each ROS 2 robot behind its stand-in on its host:
+# paper scenario 2 with its hunter a differential drive (TwistStamped/Odometry, the deploy fleet)
+# on h3, on the copy whose prey's target is nearer (about 30 s); the five-robot team with a
+# differential drive on h3 and a holonomic robot (Twist/PoseStamped) on h4.
+mocam_netns_test(fleet_unicycle_hunter fleet_run.sh
+  ${PROJECT_SOURCE_DIR}/tests/scenarios/ros2-hunter-short.yaml
+  ${PROJECT_SOURCE_DIR}/deploy/fleets/paper-scenario-2-unicycle-hunter.fleet.yaml hunter:body)
+mocam_netns_test(fleet_mixed_team_two_ros2 fleet_run.sh
+  ${PROJECT_SOURCE_DIR}/tests/scenarios/mixed-team-short.yaml
+  ${PROJECT_SOURCE_DIR}/tests/scenarios/mixed-team-short.fleet.yaml hunter_a1:body hunter_a2:world)
 # Interrupted and failing runs leave no namespace, link, process or state behind.
 mocam_netns_test(teardown teardown.sh)
 # Faults across hosts (docs/RELIABILITY.md): hunter's host (h3) loses its link
