@@ -3,12 +3,8 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
-#include <cerrno>
 #include <charconv>
 #include <cmath>
-#include <cstring>
-#include <filesystem>
-#include <fstream>
 #include <optional>
 #include <regex>
 #include <set>
@@ -413,25 +409,7 @@ Scenario LoadScenarioString(const std::string& yaml_text, const std::string& sou
 }
 
 Scenario LoadScenarioFile(const std::string& path) {
-  if (path.empty()) throw ScenarioError({}, "", "", "no scenario file given (empty path)");
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) {
-    throw ScenarioError({path, 0, 0}, "", "", "is a directory, not a scenario file");
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    throw ScenarioError({path, 0, 0}, "", "",
-                        std::string("cannot open the scenario file: ") + std::strerror(errno));
-  }
-  std::string text(kMaxScenarioFileBytes + 1, '\0');
-  in.read(text.data(), static_cast<std::streamsize>(text.size()));
-  if (in.bad()) throw ScenarioError({path, 0, 0}, "", "", "cannot read the scenario file");
-  text.resize(static_cast<std::size_t>(in.gcount()));
-  if (text.size() > kMaxScenarioFileBytes) {
-    throw ScenarioError({path, 0, 0}, "", "",
-                        "is larger than 1 MiB; a scenario file is a few kB of YAML");
-  }
-  return LoadScenarioString(text, path);
+  return LoadScenarioString(ReadConfigFile(path, "scenario"), path);
 }
 
 std::string DescribeScenario(const Scenario& s) {

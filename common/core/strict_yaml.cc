@@ -4,10 +4,16 @@
 #include <yaml-cpp/eventhandler.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <charconv>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <regex>
 #include <set>
 #include <sstream>
+
+#include "common/core/scenario_loader.h"
 
 namespace mocam::core {
 namespace {
@@ -295,6 +301,28 @@ YAML::Node StrictYamlReader::LoadDocument(const std::string& text,
     Fail(root.Mark(), "", "", "the document is empty (null): expected " + expected);
   }
   return root;
+}
+
+std::string ReadConfigFile(const std::string& path, const std::string& kind) {
+  if (path.empty()) throw ScenarioError({}, "", "", "no " + kind + " file given (empty path)");
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    throw ScenarioError({path, 0, 0}, "", "", "is a directory, not a " + kind + " file");
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    throw ScenarioError({path, 0, 0}, "", "",
+                        "cannot open the " + kind + " file: " + std::strerror(errno));
+  }
+  std::string text(kMaxScenarioFileBytes + 1, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  if (in.bad()) throw ScenarioError({path, 0, 0}, "", "", "cannot read the " + kind + " file");
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  if (text.size() > kMaxScenarioFileBytes) {
+    throw ScenarioError({path, 0, 0}, "", "",
+                        "is larger than 1 MiB; a " + kind + " file is a few kB of YAML");
+  }
+  return text;
 }
 
 }  // namespace mocam::core

@@ -37,6 +37,11 @@ std::string Render(const YAML::Node& n);
 /// "a map", "a list", "a quoted string", ... for messages.
 const char* KindOf(const YAML::Node& n);
 
+/// The text of the `kind` file ("scenario", "fleet") at `path`, at most kMaxScenarioFileBytes;
+/// throws ScenarioError naming the path for an empty path, a directory, a file that cannot be
+/// opened or read, or one that is larger.
+std::string ReadConfigFile(const std::string& path, const std::string& kind);
+
 /// Reads the nodes of one file strictly; each reader throws ScenarioError on the first fault.
 class StrictYamlReader {
  public:

@@ -15,6 +15,7 @@
 #include "common/dds/topics.h"
 #include "common/dds/writer.h"
 #include "common/log/log.h"
+#include "common/runtime/fleet_summary.h"
 #include "common/runtime/robot_frames.h"
 #include "common/runtime/robot_models.h"
 #include "services/dds/control_readers.h"
@@ -100,14 +101,6 @@ std::string Position(const Pose2& p) {
   std::ostringstream out;
   out << "(" << p.x << ", " << p.y << ") m, heading " << p.yaw << " rad";
   return out.str();
-}
-
-const char* CommandTypeName(CommandType type) {
-  return type == CommandType::kTwist ? "geometry_msgs/msg/Twist" : "geometry_msgs/msg/TwistStamped";
-}
-
-const char* PoseTypeName(PoseType type) {
-  return type == PoseType::kPoseStamped ? "geometry_msgs/msg/PoseStamped" : "nav_msgs/msg/Odometry";
 }
 
 /// -0 printed as 0: the last-command line is read by tests and people alike.
@@ -407,7 +400,7 @@ int RunRobot(const RobotOptions& options, const runtime::FleetRobot& robot,
              << " at " << sim.path->speed << " m/s, no command";
   } else {
     settings << (model == Model::kDifferentialDrive ? "differential drive" : "holonomic")
-             << ", commands " << CommandTypeName(robot.command->type) << " on "
+             << ", commands " << runtime::RosTypeName(robot.command->type) << " on "
              << robot.command->topic << " ("
              << (model == Model::kDifferentialDrive ? "body" : "world") << " frame), timeout "
              << std::lround(sim.cmd_timeout_s * 1e3) << " ms, max acceleration "
@@ -416,7 +409,7 @@ int RunRobot(const RobotOptions& options, const runtime::FleetRobot& robot,
       settings << ", " << sim.max_angular_acceleration << " rad/s²";
     }
   }
-  settings << "; pose " << PoseTypeName(source.type) << " on " << source.topic << " in '"
+  settings << "; pose " << runtime::RosTypeName(source.type) << " on " << source.topic << " in '"
            << source.frame_id << "' at " << rate_hz << " Hz, noise " << sim.position_noise << " m, "
            << sim.heading_noise << " rad";
   Log(settings.str());

@@ -6,6 +6,7 @@
 
 #include "common/dds/qos.h"
 #include "common/log/log.h"
+#include "common/runtime/fleet_summary.h"
 #include "services/dds/wall_clock.h"
 
 namespace mocam::services {
@@ -67,14 +68,6 @@ runtime::PoseMessage PlanarOf(const std_msgs::msg::Header& header,
 constexpr double kMinVelocityIntervalS = 0.05;
 
 }  // namespace
-
-std::string Ros2TypeName(CommandType type) {
-  return type == CommandType::kTwist ? "geometry_msgs/msg/Twist" : "geometry_msgs/msg/TwistStamped";
-}
-
-std::string Ros2TypeName(PoseType type) {
-  return type == PoseType::kPoseStamped ? "geometry_msgs/msg/PoseStamped" : "nav_msgs/msg/Odometry";
-}
 
 Ros2Plant::Ros2Plant(const std::shared_ptr<dds::Participant>& participant,
                      const std::string& robot_id, const runtime::FleetRobot& robot,
@@ -250,13 +243,13 @@ std::string Ros2Plant::Describe() const {
   } else {
     const runtime::CommandInterface& c = *robot_.command;
     out << "command " << c.topic << " (" << runtime::DdsTopicOf(c.topic) << ", "
-        << Ros2TypeName(c.type) << ", frame "
+        << runtime::RosTypeName(c.type) << ", frame "
         << (c.frame == CommandFrame::kBody ? "body" : "world");
     if (c.type == CommandType::kTwistStamped) out << ", frame_id '" << command_frame_id_ << "'";
     out << ")";
   }
   out << "; pose " << pose.topic << " (" << runtime::DdsTopicOf(pose.topic) << ", "
-      << Ros2TypeName(pose.type) << ", frame_id '" << pose.frame_id << "', origin ("
+      << runtime::RosTypeName(pose.type) << ", frame_id '" << pose.frame_id << "', origin ("
       << pose.origin.x << ", " << pose.origin.y << ", " << pose.origin.yaw << " rad))";
   return out.str();
 }

@@ -132,8 +132,4 @@ class Ros2Plant final : public runtime::Plant {
   std::unique_ptr<dds::Reader<nav_msgs::msg::Odometry>> odometry_reader_;
 };
 
-/// The ROS 2 name of a fleet file's message type ("geometry_msgs/msg/TwistStamped").
-std::string Ros2TypeName(runtime::CommandType type);
-std::string Ros2TypeName(runtime::PoseType type);
-
 }  // namespace mocam::services
