@@ -65,7 +65,9 @@ struct MessageDefinition {
 
 /// One message. `receive_ns` is what rosbag2 calls the message's timestamp (when the recorder
 /// received it, ns since the Unix epoch); `publish_ns` the publisher's source timestamp when
-/// the storage keeps it, else 0.
+/// the storage keeps it, else 0. rosbag2's SQLite storage keeps none (its `messages` table has
+/// the receive time only; only MCAP has a publish time), so BagWriter drops it and BagReader
+/// gives 0.
 struct Message {
   int topic = -1;  // index into BagInfo::topics
   std::int64_t receive_ns = 0;
@@ -91,6 +93,7 @@ struct BagInfo {
   std::string compression_format;  // empty: not compressed (mocam reads only those)
   std::string ros_distro;          // version ≥ 8, else empty
   bool from_database = false;
+  std::uint64_t bag_size = 0;  // bytes of the bag's files (of its directory), as ros2 bag info
 };
 
 /// `ros2 bag info`'s text for `info` (bag_path as given).
@@ -142,6 +145,8 @@ class BagReader {
   BagReader& operator=(const BagReader&) = delete;
 
   const BagInfo& info() const;
+  /// Every embedded definition (table `message_definitions`, schema ≥ 4), in table order.
+  const std::vector<MessageDefinition>& definitions() const;
   /// The embedded definition of `type`, if the bag carries one.
   std::optional<MessageDefinition> Definition(std::string_view type) const;
   /// The index of topic `name` in info().topics, if any.

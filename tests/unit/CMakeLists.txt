@@ -4,7 +4,7 @@ file(GLOB MOCAM_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.
 foreach(src ${MOCAM_UNIT_TESTS})
   get_filename_component(name ${src} NAME_WE)
   mocam_add_test(${name} SOURCES ${src}
-                 LIBS mocam_core mocam_runtime mocam_io mocam_launcher mocam_log LABELS unit)
+                 LIBS mocam_core mocam_runtime mocam_io mocam_bag mocam_launcher mocam_log LABELS unit)
   # The repository root: tests that read its files (deploy/scenarios, tests/scenarios/bad) build
   # their paths from it, never from the working directory.
   target_compile_definitions(${name} PRIVATE MOCAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
