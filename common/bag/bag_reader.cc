@@ -63,7 +63,10 @@ struct BagReader::Impl {
     try {
       db.Exec("PRAGMA schema_version;");
     } catch (const BagError&) {
-      throw BagError(path.string() + ": not an SQLite database");
+      if (db.LastErrorWasNotADatabase()) {
+        throw BagError(path.string() + ": not an SQLite database");
+      }
+      throw BagError(path.string() + ": cannot read the database: " + db.ErrorMessage());
     }
     RequireColumns(db, "topics", {"id", "name", "type", "serialization_format"});
     RequireColumns(db, "messages", {"id", "topic_id", "timestamp", "data"});
@@ -142,6 +145,10 @@ struct BagReader::Impl {
           complete = false;
           info.topics.push_back({t.topic, 0});
           it = info.topics.end() - 1;
+        }
+        // metadata.yaml before version 7 has no hash; the topics table may.
+        if (it->topic.type_description_hash.empty()) {
+          it->topic.type_description_hash = t.topic.type_description_hash;
         }
         f.topic_index[t.id] = static_cast<int>(it - info.topics.begin());
       }

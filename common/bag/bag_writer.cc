@@ -254,6 +254,9 @@ void BagWriter::Close() {
   w.closed = true;
   w.insert_message.reset();
   w.update_metadata.reset();
+  // Back to a rollback journal: the closed bag is one self-contained .db3, as ros2 bag's own,
+  // which read-only media and read-only openers read without a -shm file.
+  w.db->Exec("PRAGMA journal_mode=DELETE;");
   w.db.reset();
 }
 

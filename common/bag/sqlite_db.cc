@@ -55,6 +55,12 @@ std::vector<std::string> Database::Columns(const std::string& table) {
   return columns;
 }
 
+int Database::ErrorCode() const { return sqlite3_errcode(db_) & 0xff; }
+
+std::string Database::ErrorMessage() const { return sqlite3_errmsg(db_); }
+
+bool Database::LastErrorWasNotADatabase() const { return ErrorCode() == SQLITE_NOTADB; }
+
 std::int64_t Database::LastInsertId() const { return sqlite3_last_insert_rowid(db_); }
 
 Statement::Statement(Database& db, sqlite3_stmt* stmt, std::string sql)

@@ -35,6 +35,11 @@ class Database {
   std::int64_t LastInsertId() const;
 
   const std::filesystem::path& file() const { return file_; }
+  /// SQLite's primary result code and message of the last failed call.
+  int ErrorCode() const;
+  std::string ErrorMessage() const;
+  /// Whether the last failure was SQLITE_NOTADB (the file is not an SQLite database).
+  bool LastErrorWasNotADatabase() const;
   /// BagError "<file>: <what>: <sqlite message>".
   [[noreturn]] void Fail(const std::string& what) const;
 
