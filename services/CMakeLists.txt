@@ -8,7 +8,7 @@ file(GLOB MOCAM_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.
 list(FILTER MOCAM_CLI_SOURCES EXCLUDE REGEX ".*/cli/dds_options\\.cc$")
 add_executable(mocam ${MOCAM_CLI_SOURCES})
 target_include_directories(mocam PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(mocam PRIVATE mocam_core mocam_runtime mocam_io mocam_launcher mocam_log CLI11::CLI11 nlohmann_json::nlohmann_json mocam_warnings)
+target_link_libraries(mocam PRIVATE mocam_core mocam_runtime mocam_io mocam_bag mocam_launcher mocam_log CLI11::CLI11 nlohmann_json::nlohmann_json mocam_warnings)
 
 # The DDS services (coordinator, agent, recorder, robot): a library of thin shells around
 # common/runtime and common/core, without CLI11 (they take plain option structs,

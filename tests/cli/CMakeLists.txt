@@ -83,7 +83,7 @@ set_tests_properties(cli.validate.missing_file cli.validate.help cli.validate.no
 # Every sub-command, in `mocam --help` order (CommandSpec::order); the DDS services exist only
 # when their library is built (the same condition as in services/CMakeLists.txt). A new
 # sub-command belongs here too: cli.help.listed fails until it is.
-set(MOCAM_SUBCOMMANDS validate fleet simulate plot run)
+set(MOCAM_SUBCOMMANDS validate fleet simulate plot bag run)
 if(TARGET mocam_dds)
   list(APPEND MOCAM_SUBCOMMANDS coordinator agent recorder robot)
 endif()
@@ -106,6 +106,16 @@ foreach(case listed unknown none)
     COMMAND ${CMAKE_COMMAND} -DMOCAM=$<TARGET_FILE:mocam> -DCASE=${case}
             "-DSUBCOMMANDS=${subcommands}" -P ${MOCAM_COMMAND_LINE_CHECK})
   set_tests_properties(${name} PROPERTIES LABELS cli TIMEOUT 30)
+endforeach()
+
+# `mocam bag info` on a rosbag2 fixture, on a path that does not exist and on a directory that
+# is not a bag (tests/cli/bag_info_check.cmake).
+foreach(case fixture missing not_a_bag)
+  add_test(NAME cli.bag.info.${case}
+    COMMAND ${CMAKE_COMMAND} -DMOCAM=$<TARGET_FILE:mocam> -DCASE=${case}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/bag_info_check.cmake
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(cli.bag.info.${case} PROPERTIES LABELS cli TIMEOUT 30 ENVIRONMENT TZ=UTC)
 endforeach()
 
 # simulate / plot command-line tests (trace, summary, figures, exit statuses).
