@@ -154,7 +154,7 @@ YAML::Node TimeNode(const char* field, std::int64_t ns) {
 }  // namespace
 
 std::string QosText(const std::vector<QosProfile>& profiles) {
-  if (profiles.empty()) return "";
+  // No profile: "[]", as rosbag2's YAML::Dump of an empty list.
   YAML::Node list(YAML::NodeType::Sequence);
   for (const QosProfile& q : profiles) {
     YAML::Node node;

@@ -34,7 +34,8 @@ struct FileInfo {
   std::uint64_t message_count = 0;
 };
 
-/// The offered QoS profiles as the version-8 string rosbag2 stores ("- history: 1\n  depth: …").
+/// The offered QoS profiles as the version-8 string rosbag2 stores ("- history: 1\n  depth: …",
+/// "[]" for none).
 std::string QosText(const std::vector<QosProfile>& profiles);
 /// Parses QoS profiles from the string form (integer or, version 9, named policies).
 /// Throws BagError "<where>: …".

@@ -36,3 +36,15 @@ target_link_libraries(mocam_ros2_qos_support PUBLIC mocam_dds PRIVATE mocam_warn
 mocam_add_test(ros2_qos_test SOURCES ros2_qos_test.cc LIBS mocam_ros2_qos_support LABELS unit)
 mocam_add_test(ros2_qos_dds_test SOURCES ros2_qos_dds_test.cc
                LIBS mocam_ros2_qos_support mocam_dds_test_support LABELS dds)
+
+# ros2.read_bag: a bag of BagWriter (common/bag) decoded by the independent reader read_bag.js
+# (@foxglove/rosbag2-web, @foxglove/rosmsg2-serialization) from its embedded definitions
+# (tests/ros2/read_bag_check.cmake). Needs node and `npm ci` in tests/ros2, like the fixtures.
+add_executable(bag_sample_writer bag_sample_writer.cc)
+target_link_libraries(bag_sample_writer PRIVATE mocam_bag mocam_warnings)
+add_test(NAME ros2.read_bag
+         COMMAND ${CMAKE_COMMAND} -DWRITER=$<TARGET_FILE:bag_sample_writer>
+                 -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/read_bag
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/read_bag_check.cmake)
+set_tests_properties(ros2.read_bag PROPERTIES FIXTURES_REQUIRED ros2_fixtures LABELS unit
+                     TIMEOUT 120)
