@@ -297,7 +297,14 @@ std::optional<int> BagReader::TopicIndex(std::string_view name) const {
 
 void BagReader::ForEach(const std::vector<int>& topics,
                         const std::function<bool(const Message&)>& visit) const {
-  // Files in metadata order: rosbag2 splits a bag into consecutive spans of time.
+  // One cursor per file, merged by (timestamp, file, id): the files of a split bag are
+  // consecutive spans of time, but nothing forbids them to overlap.
+  struct Cursor {
+    const Impl::File* file;
+    Statement statement;
+    bool has_row;
+  };
+  std::vector<Cursor> cursors;
   for (const Impl::File& f : impl_->files) {
     std::string where;
     for (const auto& [id, index] : f.topic_index) {
@@ -311,21 +318,33 @@ void BagReader::ForEach(const std::vector<int>& topics,
     Statement s = f.db->Prepare("SELECT id, topic_id, timestamp, data FROM messages" +
                                 (filtered ? " WHERE topic_id IN (" + where + ")" : "") +
                                 " ORDER BY timestamp, id;");
-    Message m;
-    while (s.Step()) {
-      const std::int64_t topic_id = s.ColumnInt(1);
-      const auto it = f.topic_index.find(topic_id);
-      if (it == f.topic_index.end()) {
-        throw BagError(f.db->file().string() + ": messages row id " +
-                       std::to_string(s.ColumnInt(0)) + ": topic_id " + std::to_string(topic_id) +
-                       " is not in the topics table");
+    const bool has_row = s.Step();
+    cursors.push_back({&f, std::move(s), has_row});
+  }
+  Message m;
+  for (;;) {
+    Cursor* next = nullptr;
+    for (Cursor& c : cursors) {
+      if (c.has_row &&
+          (next == nullptr || c.statement.ColumnInt(2) < next->statement.ColumnInt(2))) {
+        next = &c;
       }
-      m.topic = it->second;
-      m.receive_ns = s.ColumnInt(2);
-      m.publish_ns = 0;
-      s.ColumnBlob(3, m.data);
-      if (!visit(m)) return;
     }
+    if (next == nullptr) return;
+    const Statement& s = next->statement;
+    const std::int64_t topic_id = s.ColumnInt(1);
+    const auto it = next->file->topic_index.find(topic_id);
+    if (it == next->file->topic_index.end()) {
+      throw BagError(next->file->db->file().string() + ": messages row id " +
+                     std::to_string(s.ColumnInt(0)) + ": topic_id " + std::to_string(topic_id) +
+                     " is not in the topics table");
+    }
+    m.topic = it->second;
+    m.receive_ns = s.ColumnInt(2);
+    m.publish_ns = 0;
+    s.ColumnBlob(3, m.data);
+    if (!visit(m)) return;
+    next->has_row = next->statement.Step();
   }
 }
 

@@ -88,14 +88,13 @@ struct BagWriter::Impl {
     if (error) throw BagError(file.string() + ": cannot replace: " + error.message());
   }
 
+  // Without an open transaction nothing changed since metadata.yaml was last written.
   void Commit() {
-    if (closed) return;
-    if (in_transaction) {
-      update_metadata->Bind(1, internal::MetadataText(info, Files(), false));
-      update_metadata->Run();
-      db->Exec("COMMIT;");
-      in_transaction = false;
-    }
+    if (closed || !in_transaction) return;
+    update_metadata->Bind(1, internal::MetadataText(info, Files(), false));
+    update_metadata->Run();
+    db->Exec("COMMIT;");
+    in_transaction = false;
     WriteMetadataFile();
   }
 };

@@ -213,5 +213,104 @@ TEST(BagKill, KeepsEverythingUpToTheLastCommit) {
   EXPECT_EQ(again.info().duration_ns, 29);
 }
 
+// The child writes without pause, committing every 10 messages, and is killed at whatever it
+// is doing (inside a transaction, a COMMIT, the rewrite of metadata.yaml): the bag opens and
+// holds a whole number of commits, each message intact and in order.
+TEST(BagKill, AtAnyPointLeavesWholeCommits) {
+  const TempDir tmp("bag-kill-any");
+  for (int round = 0; round < 5; ++round) {
+    const fs::path dir = tmp.path() / ("killed" + std::to_string(round));
+    int fds[2];
+    ASSERT_EQ(::pipe(fds), 0);
+    const pid_t child = ::fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+      ::close(fds[0]);
+      BagWriter w(dir, WriterOptions{10, 1'000'000'000'000});
+      const int t = w.AddTopic({"/k", "std_msgs/msg/String", "cdr", {}, ""},
+                               {"std_msgs/msg/String", "ros2msg", kStringMsg, ""});
+      for (std::int64_t i = 0;; ++i) {
+        std::vector<std::uint8_t> p(static_cast<std::size_t>(8 + i % 200),
+                                    static_cast<std::uint8_t>(i));
+        w.Write(t, i, 0, p.data(), p.size());
+        if (i == 25) {
+          const char ready = 'r';
+          if (::write(fds[1], &ready, 1) != 1) ::_exit(3);
+        }
+      }
+    }
+    ::close(fds[1]);
+    char ready = 0;
+    ASSERT_EQ(::read(fds[0], &ready, 1), 1);
+    ::close(fds[0]);
+    ::usleep(static_cast<useconds_t>(2000 + 3000 * round));
+    ASSERT_EQ(::kill(child, SIGKILL), 0);
+    int status = 0;
+    ASSERT_EQ(::waitpid(child, &status, 0), child);
+    ASSERT_TRUE(WIFSIGNALED(status));
+
+    const BagReader r(dir);
+    const std::uint64_t n = r.info().message_count;
+    EXPECT_GE(n, 20u) << round;
+    EXPECT_EQ(n % 10, 0u) << round;
+    std::int64_t next = 0;
+    r.ForEach({}, [&](const Message& m) {
+      EXPECT_EQ(m.receive_ns, next);
+      EXPECT_EQ(m.data, std::vector<std::uint8_t>(static_cast<std::size_t>(8 + next % 200),
+                                                  static_cast<std::uint8_t>(next)));
+      ++next;
+      return true;
+    });
+    EXPECT_EQ(static_cast<std::uint64_t>(next), n) << round;
+  }
+}
+
+// Two databases in one directory (a split bag, here without metadata.yaml): topics matched by
+// name across files, messages merged in timestamp order.
+TEST(BagRoundTrip, FilesOfASplitBagMergeInTimeOrder) {
+  const TempDir tmp("bag-split");
+  const std::vector<std::uint8_t> p(4, 0);
+  for (int part = 0; part < 2; ++part) {
+    BagWriter w(tmp.path() / ("part" + std::to_string(part)));
+    const int own =
+        w.AddTopic({"/only" + std::to_string(part), "std_msgs/msg/String", "cdr", {}, ""},
+                   {"std_msgs/msg/String", "ros2msg", kStringMsg, ""});
+    const int shared = w.AddTopic({"/shared", "std_msgs/msg/String", "cdr", {}, ""},
+                                  {"std_msgs/msg/String", "ros2msg", kStringMsg, ""});
+    for (int i = 0; i < 5; ++i) w.Write(i % 2 == 0 ? shared : own, 10 * i + part, 0, p.data(), 4);
+  }
+  const fs::path bag = tmp.path() / "split";
+  fs::create_directories(bag);
+  fs::rename(tmp.path() / "part0/part0_0.db3", bag / "split_0.db3");
+  fs::rename(tmp.path() / "part1/part1_0.db3", bag / "split_1.db3");
+  const BagReader r(bag);
+  EXPECT_TRUE(r.info().from_database);
+  EXPECT_EQ(r.info().relative_file_paths, (std::vector<std::string>{"split_0.db3", "split_1.db3"}));
+  EXPECT_EQ(r.info().message_count, 10u);
+  ASSERT_EQ(r.info().topics.size(), 3u);
+  EXPECT_EQ(r.info().topics[0].topic.name, "/only0");
+  EXPECT_EQ(r.info().topics[1].topic.name, "/shared");
+  EXPECT_EQ(r.info().topics[1].message_count, 6u);
+  EXPECT_EQ(r.info().topics[2].topic.name, "/only1");
+  EXPECT_EQ(r.info().starting_time_ns, 0);
+  EXPECT_EQ(r.info().duration_ns, 41);
+  std::vector<std::int64_t> times;
+  std::vector<int> topics;
+  r.ForEach({}, [&](const Message& m) {
+    times.push_back(m.receive_ns);
+    topics.push_back(m.topic);
+    return true;
+  });
+  EXPECT_EQ(times, (std::vector<std::int64_t>{0, 1, 10, 11, 20, 21, 30, 31, 40, 41}));
+  EXPECT_EQ(topics, (std::vector<int>{1, 1, 0, 2, 1, 1, 0, 2, 1, 1}));
+  int shared = 0;
+  r.ForEach({1}, [&](const Message& m) {
+    EXPECT_EQ(m.topic, 1);
+    ++shared;
+    return true;
+  });
+  EXPECT_EQ(shared, 6);
+}
+
 }  // namespace
 }  // namespace mocam::bag
