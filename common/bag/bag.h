@@ -101,14 +101,18 @@ std::string FormatInfo(const BagInfo& info, const std::filesystem::path& bag_pat
 
 struct WriterOptions {
   /// Messages are committed in transactions of at most this many messages or this much time,
-  /// whichever comes first; a killed writer loses at most the open transaction.
+  /// whichever comes first; a killed writer loses at most the open transaction. The time
+  /// (steady clock, since the transaction's first change) is checked at each Write: a writer
+  /// that may fall silent calls Commit() on its own clock.
   std::size_t commit_messages = 1000;
   std::int64_t commit_interval_ns = 1'000'000'000;
 };
 
 /// Writes a new bag directory `dir` (which must not exist) holding `<dir name>_0.db3` and
 /// metadata.yaml; metadata.yaml is rewritten at every commit, so a killed writer's bag opens in
-/// `ros2 bag info` too. Not thread-safe: one thread writes.
+/// `ros2 bag info` too. Not thread-safe: one thread writes. Layout: metadata version 8 over
+/// rosbag2's SQLite schema 4, WAL journal while writing (docs/OUTPUTS.md, "The bag", says why).
+/// Errors (a full disk, a topic index out of range) throw BagError.
 class BagWriter {
  public:
   /// Throws BagError if `dir` exists or cannot be created.
@@ -117,7 +121,9 @@ class BagWriter {
   BagWriter(const BagWriter&) = delete;
   BagWriter& operator=(const BagWriter&) = delete;
 
-  /// Adds a topic and (once per type) its definition; returns its index for Write.
+  /// Adds a topic and (once per type) its definition; returns its index for Write. A name
+  /// added again returns the first index (BagError if its type differs). An empty
+  /// `definition.text` embeds nothing; an empty `definition.topic_type` means `topic.type`.
   int AddTopic(const Topic& topic, const MessageDefinition& definition);
   /// Adds one more offered QoS profile to topic `topic` (a publisher discovered later).
   void AddOfferedQos(int topic, const QosProfile& qos);
@@ -153,7 +159,9 @@ class BagReader {
   std::optional<int> TopicIndex(std::string_view name) const;
 
   /// Calls `visit` for every message of the topics `topics` (indices; empty: all), in receive
-  /// time order (ties in storage order). Returning false from `visit` stops the walk.
+  /// time order (ties in storage order). Returning false from `visit` stops the walk. The
+  /// Message passed is reused between calls: copy what must outlive the call. Throws BagError on
+  /// a message whose topic_id is not in the topics table.
   void ForEach(const std::vector<int>& topics,
                const std::function<bool(const Message&)>& visit) const;
 

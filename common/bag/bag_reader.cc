@@ -55,6 +55,9 @@ struct BagReader::Impl {
   std::vector<File> files;
   std::vector<MessageDefinition> definitions;
 
+  /// Opens the bag at `path` (BagReader's constructor).
+  void Load(const std::filesystem::path& path);
+
   // Opens and checks one database; reads its topics, definitions and schema.
   File Open(const std::filesystem::path& path) {
     File f;
@@ -192,7 +195,16 @@ struct BagReader::Impl {
 };
 
 BagReader::BagReader(const std::filesystem::path& path) : impl_(std::make_unique<Impl>()) {
-  Impl& r = *impl_;
+  try {
+    impl_->Load(path);
+  } catch (const std::filesystem::filesystem_error& e) {
+    // A directory that vanishes or turns unreadable while it is listed.
+    throw BagError(path.string() + ": " + e.code().message());
+  }
+}
+
+void BagReader::Impl::Load(const std::filesystem::path& path) {
+  Impl& r = *this;
   std::error_code error;
   const auto status = std::filesystem::status(path, error);
   if (!std::filesystem::exists(status)) {
@@ -210,6 +222,7 @@ BagReader::BagReader(const std::filesystem::path& path) : impl_(std::make_unique
       r.MapTopics();
       r.FromDatabase();
       r.info.bag_size = std::filesystem::file_size(path, error);
+      if (error) r.info.bag_size = 0;
       return;
     }
   }

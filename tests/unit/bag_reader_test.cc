@@ -3,10 +3,12 @@
 // (COUNT, MIN and MAX of messages.timestamp per topic). FormatInfo against ros2 bag info's text.
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <ctime>
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -186,6 +188,90 @@ TEST(RosbagFixtures, ServiceEventsVersion8) {
   EXPECT_EQ(r.definitions().size(), 3u);
   EXPECT_EQ(r.Definition("test_msgs/msg/Strings")->type_description_hash,
             "RIHS01_eee55533636293ac7c94c62432eedb5777eb849847d2a17b4dcead8c4a20ab32");
+}
+
+// No fixture of version 9 (Jazzy's): its metadata.yaml as rosbag2_storage/yaml.hpp encodes it,
+// offered_qos_profiles a YAML list with rmw's policy names, over a database BagWriter wrote.
+TEST(RosbagFixtures, Version9AsJazzyWritesIt) {
+  const fs::path dir = fs::temp_directory_path() / ("mocam-bag-v9-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  {
+    BagWriter w(dir / "v9");
+    const int t = w.AddTopic({"/chatter", "std_msgs/msg/String", "cdr", {}, ""},
+                             {"std_msgs/msg/String", "ros2msg", "string data\n", ""});
+    const std::uint8_t data[] = {0, 1, 0, 0, 1, 0, 0, 0, 0, 0, 0, 0};
+    w.Write(t, 1700000000000000000, 0, data, sizeof data);
+    w.Write(t, 1700000000250000000, 0, data, sizeof data);
+  }
+  {
+    std::ofstream yaml(dir / "v9/metadata.yaml", std::ios::trunc);
+    yaml << R"(rosbag2_bagfile_information:
+  version: 9
+  storage_identifier: sqlite3
+  duration:
+    nanoseconds: 250000000
+  starting_time:
+    nanoseconds_since_epoch: 1700000000000000000
+  message_count: 2
+  topics_with_message_count:
+    - topic_metadata:
+        name: /chatter
+        type: std_msgs/msg/String
+        serialization_format: cdr
+        offered_qos_profiles:
+          - history: keep_last
+            depth: 7
+            reliability: best_effort
+            durability: transient_local
+            deadline:
+              sec: 9223372036
+              nsec: 854775807
+            lifespan:
+              sec: 1
+              nsec: 500000000
+            liveliness: manual_by_topic
+            liveliness_lease_duration:
+              sec: 9223372036
+              nsec: 854775807
+            avoid_ros_namespace_conventions: true
+        type_description_hash: RIHS01_df668c740482bbd48fb39d76a70dfd4bd59db1288021743503259e948f6b1a18
+      message_count: 2
+  compression_format: ""
+  compression_mode: ""
+  relative_file_paths:
+    - v9_0.db3
+  files:
+    - path: v9_0.db3
+      starting_time:
+        nanoseconds_since_epoch: 1700000000000000000
+      duration:
+        nanoseconds: 250000000
+      message_count: 2
+  custom_data: ~
+  ros_distro: jazzy
+)";
+  }
+  const BagReader r(dir / "v9");
+  const BagInfo& info = r.info();
+  EXPECT_EQ(info.version, 9);
+  EXPECT_FALSE(info.from_database);
+  EXPECT_EQ(info.ros_distro, "jazzy");
+  EXPECT_EQ(info.duration_ns, 250000000);
+  ExpectTopics(info, {{"/chatter", "std_msgs/msg/String", 2}});
+  EXPECT_EQ(info.topics[0].topic.type_description_hash,
+            "RIHS01_df668c740482bbd48fb39d76a70dfd4bd59db1288021743503259e948f6b1a18");
+  ASSERT_EQ(info.topics[0].topic.offered_qos.size(), 1u);
+  const QosProfile& q = info.topics[0].topic.offered_qos[0];
+  EXPECT_EQ(q.history, 1);
+  EXPECT_EQ(q.depth, 7);
+  EXPECT_EQ(q.reliability, 2);
+  EXPECT_EQ(q.durability, 1);
+  EXPECT_EQ(q.deadline_ns, -1);
+  EXPECT_EQ(q.lifespan_ns, 1500000000);
+  EXPECT_EQ(q.liveliness, 3);
+  EXPECT_EQ(q.liveliness_lease_duration_ns, -1);
+  EXPECT_TRUE(q.avoid_ros_namespace_conventions);
+  fs::remove_all(dir);
 }
 
 class FormatInfoTest : public ::testing::Test {
