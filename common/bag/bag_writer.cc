@@ -52,6 +52,7 @@ struct BagWriter::Impl {
   std::optional<Statement> update_metadata;
   BagInfo info;
   std::vector<std::int64_t> topic_ids;  // the topics table's id of each topic
+  std::vector<std::string> qos_texts;   // QosText of each topic, as in its topics row
   std::map<std::string, bool> defined_types;
   bool in_transaction = false;
   std::size_t transaction_messages = 0;
@@ -73,12 +74,12 @@ struct BagWriter::Impl {
              info.message_count}};
   }
 
-  void WriteMetadataFile() const {
+  void WriteMetadataFile(const std::string& metadata_text) const {
     const std::filesystem::path file = dir / "metadata.yaml";
     const std::filesystem::path temp = dir / "metadata.yaml.tmp";
     {
       std::ofstream out(temp, std::ios::trunc);
-      out << internal::MetadataText(info, Files(), true);
+      out << internal::WrapMetadata(metadata_text);
       out.close();
       if (!out) throw BagError(temp.string() + ": cannot write");
     }
@@ -91,11 +92,12 @@ struct BagWriter::Impl {
   // Without an open transaction nothing changed since metadata.yaml was last written.
   void Commit() {
     if (closed || !in_transaction) return;
-    update_metadata->Bind(1, internal::MetadataText(info, Files(), false));
+    const std::string text = internal::MetadataText(info, Files(), qos_texts);
+    update_metadata->Bind(1, text);
     update_metadata->Run();
     db->Exec("COMMIT;");
     in_transaction = false;
-    WriteMetadataFile();
+    WriteMetadataFile(text);
   }
 };
 
@@ -133,7 +135,8 @@ BagWriter::BagWriter(const std::filesystem::path& dir, WriterOptions options)
   Statement metadata =
       w.db->Prepare("INSERT INTO metadata (metadata_version, metadata) VALUES (?, ?);");
   metadata.Bind(1, static_cast<std::int64_t>(internal::kWrittenMetadataVersion));
-  metadata.Bind(2, internal::MetadataText(w.info, w.Files(), false));
+  const std::string text = internal::MetadataText(w.info, w.Files());
+  metadata.Bind(2, text);
   metadata.Run();
   const std::int64_t metadata_id = w.db->LastInsertId();
 
@@ -141,7 +144,7 @@ BagWriter::BagWriter(const std::filesystem::path& dir, WriterOptions options)
       w.db->Prepare("INSERT INTO messages (timestamp, topic_id, data) VALUES (?, ?, ?);"));
   w.update_metadata.emplace(w.db->Prepare(
       "UPDATE metadata SET metadata = ? WHERE id = " + std::to_string(metadata_id) + ";"));
-  w.WriteMetadataFile();
+  w.WriteMetadataFile(text);
 }
 
 BagWriter::~BagWriter() {
@@ -171,7 +174,8 @@ int BagWriter::AddTopic(const Topic& topic, const MessageDefinition& definition)
   insert.Bind(1, topic.name);
   insert.Bind(2, topic.type);
   insert.Bind(3, topic.serialization_format);
-  insert.Bind(4, internal::QosText(topic.offered_qos));
+  w.qos_texts.push_back(internal::QosText(topic.offered_qos));
+  insert.Bind(4, w.qos_texts.back());
   insert.Bind(5, topic.type_description_hash);
   insert.Run();
   w.topic_ids.push_back(w.db->LastInsertId());
@@ -204,7 +208,8 @@ void BagWriter::AddOfferedQos(int topic, const QosProfile& qos) {
   offered.push_back(qos);
   w.Begin();
   Statement update = w.db->Prepare("UPDATE topics SET offered_qos_profiles = ? WHERE id = ?;");
-  update.Bind(1, internal::QosText(offered));
+  w.qos_texts[index] = internal::QosText(offered);
+  update.Bind(1, w.qos_texts[index]);
   update.Bind(2, w.topic_ids[index]);
   update.Run();
 }

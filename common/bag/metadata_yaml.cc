@@ -185,7 +185,8 @@ std::vector<QosProfile> ParseQosText(const std::string& text, const std::string&
   return ParseQosList(list, where);
 }
 
-std::string MetadataText(const BagInfo& info, const std::vector<FileInfo>& files, bool wrapped) {
+std::string MetadataText(const BagInfo& info, const std::vector<FileInfo>& files,
+                         const std::vector<std::string>& qos_texts) {
   YAML::Node node;
   node["version"] = kWrittenMetadataVersion;
   node["storage_identifier"] = info.storage_identifier;
@@ -193,12 +194,14 @@ std::string MetadataText(const BagInfo& info, const std::vector<FileInfo>& files
   node["starting_time"] = TimeNode("nanoseconds_since_epoch", info.starting_time_ns);
   node["message_count"] = info.message_count;
   YAML::Node topics(YAML::NodeType::Sequence);
-  for (const TopicInfo& t : info.topics) {
+  for (std::size_t i = 0; i < info.topics.size(); ++i) {
+    const TopicInfo& t = info.topics[i];
     YAML::Node metadata;
     metadata["name"] = t.topic.name;
     metadata["type"] = t.topic.type;
     metadata["serialization_format"] = t.topic.serialization_format;
-    metadata["offered_qos_profiles"] = QosText(t.topic.offered_qos);
+    metadata["offered_qos_profiles"] =
+        i < qos_texts.size() ? qos_texts[i] : QosText(t.topic.offered_qos);
     metadata["type_description_hash"] = t.topic.type_description_hash;
     YAML::Node entry;
     entry["topic_metadata"] = metadata;
@@ -224,14 +227,25 @@ std::string MetadataText(const BagInfo& info, const std::vector<FileInfo>& files
   node["custom_data"] = YAML::Node(YAML::NodeType::Null);
   node["ros_distro"] = info.ros_distro;
   YAML::Emitter out;
-  if (wrapped) {
-    YAML::Node root;
-    root["rosbag2_bagfile_information"] = node;
-    out << root;
-  } else {
-    out << node;
-  }
+  out << node;
   return std::string(out.c_str()) + "\n";
+}
+
+std::string WrapMetadata(const std::string& metadata_text) {
+  // yaml-cpp indents a nested block map by 2 and its scalars here are one line each (strings
+  // with a newline are emitted quoted, "\n" escaped): indenting every line is the nested form.
+  std::string out = "rosbag2_bagfile_information:\n";
+  out.reserve(metadata_text.size() + metadata_text.size() / 8 + 32);
+  std::size_t begin = 0;
+  while (begin < metadata_text.size()) {
+    std::size_t end = metadata_text.find('\n', begin);
+    if (end == std::string::npos) end = metadata_text.size();
+    out += "  ";
+    out.append(metadata_text, begin, end - begin);
+    out += '\n';
+    begin = end + 1;
+  }
+  return out;
 }
 
 BagInfo ReadMetadataFile(const std::filesystem::path& file) {

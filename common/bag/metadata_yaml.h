@@ -41,9 +41,12 @@ std::string QosText(const std::vector<QosProfile>& profiles);
 /// Throws BagError "<where>: …".
 std::vector<QosProfile> ParseQosText(const std::string& text, const std::string& where);
 
-/// The body of metadata.yaml ("rosbag2_bagfile_information: …"), version 8, or (with
-/// `wrapped` false) the node alone as rosbag2 stores it in the `metadata` table.
-std::string MetadataText(const BagInfo& info, const std::vector<FileInfo>& files, bool wrapped);
+/// The metadata node, version 8, as rosbag2 stores it in the `metadata` table (no top key).
+/// `qos_texts`: QosText of each topic, precomputed (the writer keeps them); empty: computed.
+std::string MetadataText(const BagInfo& info, const std::vector<FileInfo>& files,
+                         const std::vector<std::string>& qos_texts = {});
+/// metadata.yaml's text for a MetadataText: under the key "rosbag2_bagfile_information".
+std::string WrapMetadata(const std::string& metadata_text);
 
 /// Reads metadata.yaml. Throws BagError naming the file, the key and what is wrong.
 BagInfo ReadMetadataFile(const std::filesystem::path& file);

@@ -158,6 +158,33 @@ TEST(BagRoundTrip, EmptyBagOpens) {
   EXPECT_EQ(r.info().starting_time_ns, 0);
 }
 
+// Names no ROS name has (YAML syntax, a line break, non-ASCII) still read back from
+// metadata.yaml itself, not from the database.
+TEST(BagRoundTrip, OddNamesSurviveMetadataYaml) {
+  const TempDir tmp("bag-odd-names");
+  const fs::path dir = tmp.path() / "odd";
+  const std::vector<std::string> names = {"/a: b",      "- [x]", "#c",    "line\nbreak",
+                                          "'q' \"dq\"", "/ü/θ",  " lead", "~"};
+  {
+    BagWriter w(dir);
+    for (const std::string& name : names) {
+      const int t = w.AddTopic({name, "pkg/msg/T: x", "cdr", {}, "RIHS01_: #"}, {});
+      const std::uint8_t byte = 7;
+      w.Write(t, 5, 0, &byte, 1);
+    }
+  }
+  const BagReader r(dir);
+  EXPECT_FALSE(r.info().from_database);
+  ASSERT_EQ(r.info().topics.size(), names.size());
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    EXPECT_EQ(r.info().topics[i].topic.name, names[i]);
+    EXPECT_EQ(r.info().topics[i].topic.type, "pkg/msg/T: x");
+    EXPECT_EQ(r.info().topics[i].topic.type_description_hash, "RIHS01_: #");
+    EXPECT_EQ(r.info().topics[i].message_count, 1u);
+  }
+  EXPECT_TRUE(r.definitions().empty());
+}
+
 // The child writes 3 commits of 10 messages, then 5 more uncommitted, tells the parent through a
 // pipe, and waits to be killed; the parent SIGKILLs it and opens the bag.
 TEST(BagKill, KeepsEverythingUpToTheLastCommit) {
