@@ -4,8 +4,8 @@
 #include <chrono>
 #include <cstdio>
 #include <fstream>
-#include <map>
 #include <optional>
+#include <set>
 #include <system_error>
 
 #include "common/bag/bag.h"
@@ -53,7 +53,7 @@ struct BagWriter::Impl {
   BagInfo info;
   std::vector<std::int64_t> topic_ids;  // the topics table's id of each topic
   std::vector<std::string> qos_texts;   // QosText of each topic, as in its topics row
-  std::map<std::string, bool> defined_types;
+  std::set<std::string> defined_types;
   bool in_transaction = false;
   std::size_t transaction_messages = 0;
   std::chrono::steady_clock::time_point transaction_start;
@@ -182,7 +182,7 @@ int BagWriter::AddTopic(const Topic& topic, const MessageDefinition& definition)
   w.info.topics.push_back({topic, 0});
 
   const std::string type = definition.topic_type.empty() ? topic.type : definition.topic_type;
-  if (!definition.text.empty() && !w.defined_types[type]) {
+  if (!definition.text.empty() && w.defined_types.count(type) == 0) {
     Statement define = w.db->Prepare(
         "INSERT INTO message_definitions (topic_type, encoding, encoded_message_definition, "
         "type_description_hash) VALUES (?, ?, ?, ?);");
@@ -192,7 +192,7 @@ int BagWriter::AddTopic(const Topic& topic, const MessageDefinition& definition)
     define.Bind(4, definition.type_description_hash.empty() ? topic.type_description_hash
                                                             : definition.type_description_hash);
     define.Run();
-    w.defined_types[type] = true;
+    w.defined_types.insert(type);
   }
   return static_cast<int>(w.info.topics.size() - 1);
 }
@@ -259,8 +259,13 @@ void BagWriter::Close() {
   w.insert_message.reset();
   w.update_metadata.reset();
   // Back to a rollback journal: the closed bag is one self-contained .db3, as ros2 bag's own,
-  // which read-only media and read-only openers read without a -shm file.
-  w.db->Exec("PRAGMA journal_mode=DELETE;");
+  // which read-only media and read-only openers read without a -shm file. Best effort: while
+  // another process has the bag open SQLite keeps WAL, and the bag is as good.
+  try {
+    w.db->Exec("PRAGMA journal_mode=DELETE;");
+  } catch (const BagError& e) {
+    log::Debug(e.what());
+  }
   w.db.reset();
 }
 

@@ -185,6 +185,31 @@ TEST(BagRoundTrip, OddNamesSurviveMetadataYaml) {
   EXPECT_TRUE(r.definitions().empty());
 }
 
+// A reader of the bag being written (`mocam bag info` during a run) sees the last commit, and
+// the writer still closes cleanly while it holds the bag open.
+TEST(BagRoundTrip, ReadWhileWriting) {
+  const TempDir tmp("bag-live");
+  const fs::path dir = tmp.path() / "live";
+  BagWriter w(dir, WriterOptions{1'000'000, 1'000'000'000'000});
+  const int t = w.AddTopic({"/l", "std_msgs/msg/String", "cdr", {}, ""},
+                           {"std_msgs/msg/String", "ros2msg", kStringMsg, ""});
+  const std::uint8_t byte = 1;
+  for (int i = 0; i < 4; ++i) w.Write(t, i, 0, &byte, 1);
+  w.Commit();
+  w.Write(t, 4, 0, &byte, 1);  // not committed: invisible
+  {
+    const BagReader live(dir);
+    EXPECT_EQ(live.info().message_count, 4u);
+    EXPECT_NO_THROW(w.Close());
+    int n = 0;
+    live.ForEach({}, [&](const Message&) { return ++n > 0; });
+    EXPECT_EQ(n, 5);  // the reader's next read sees the final commit
+  }
+  const BagReader after(dir);
+  EXPECT_EQ(after.info().message_count, 5u);
+  EXPECT_FALSE(after.info().from_database);
+}
+
 // The child writes 3 commits of 10 messages, then 5 more uncommitted, tells the parent through a
 // pipe, and waits to be killed; the parent SIGKILLs it and opens the bag.
 TEST(BagKill, KeepsEverythingUpToTheLastCommit) {
