@@ -82,6 +82,11 @@ int main(int argc, char** argv) {
       c.Put<float>(1.5f);
       w.Write(sample, t0 + 500'000 + i * 1'000'000, 0, c.bytes().data(), c.bytes().size());
     }
+    // No embedded definition: read_bag.js needs --msg tests/ros2/msg (Twist uses Vector3).
+    const int twist = w.AddTopic({"/twist", "geometry_msgs/msg/Twist", "cdr", {}, ""}, {});
+    Cdr c;
+    for (double v : {1.0, -2.0, 0.5, 0.0, 0.0, 0.125}) c.Put<double>(v);
+    w.Write(twist, t0 + 3'000'000, 0, c.bytes().data(), c.bytes().size());
     w.Close();
   } catch (const std::exception& e) {
     std::cerr << e.what() << "\n";

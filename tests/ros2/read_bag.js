@@ -22,11 +22,13 @@
 //                 "offered_qos_profiles": <number of profiles>,
 //                 "definition": "embedded" | "msg" | null}, ...],            (topics table order)
 //     "messages": [{"topic", "timestamp_ns": "<ns>", "size": <bytes>,
-//                   "data": {<decoded fields>}} ...]                        (storage order)
+//                   "data": {<decoded fields>}, "trailing_bytes": <n>} ...]  (storage order)
 //   }
 // In "data", int64/uint64 values are decimal strings, typed arrays plain arrays, NaN and
 // ±Infinity the strings "NaN", "Infinity", "-Infinity". A message that cannot be decoded has
-// "data": null and "error": "<why>".
+// "data": null and "error": "<why>". "trailing_bytes" counts the payload's bytes after the
+// decoded message (CDR ignores them; a writer may pad the payload to 4 bytes, so 0 to 3 is
+// normal and more means payload and definition disagree).
 //
 // A bag left by a killed writer keeps its last commits in <file>.db3-wal, which sql.js does not
 // read: open it once with sqlite3 (or BagReader) to fold the WAL in first.
@@ -232,6 +234,7 @@ async function main() {
       } else {
         try {
           row.data = toJson(reader.readMessage(m.data));
+          row.trailing_bytes = m.data.byteLength - reader.lastReadByteLength();
         } catch (e) {
           row.error = `cannot decode as ${m.topic.type}: ${e.message}`;
         }

@@ -1,6 +1,8 @@
 # ros2.read_bag: a bag written by BagWriter (bag_sample_writer) decoded by the independent reader
 # tests/ros2/read_bag.js (@foxglove/rosbag2-web, @foxglove/rosmsg2-serialization) with the
-# definitions embedded in the bag; the decoded values must be those bag_sample_writer.cc wrote.
+# definitions embedded in the bag, and for the one topic without (geometry_msgs/Twist) with the
+# .msg files of tests/ros2/msg; the decoded values must be those bag_sample_writer.cc wrote, with
+# no byte of a payload left over.
 #   cmake -DWRITER=<bag_sample_writer> -DSOURCE_DIR=<repo> -DWORK=<scratch dir>
 #         -P read_bag_check.cmake
 cmake_minimum_required(VERSION 3.25)
@@ -16,7 +18,17 @@ execute_process(COMMAND ${WRITER} ${WORK}/sample RESULT_VARIABLE status ERROR_VA
 if(NOT status STREQUAL "0")
   message(FATAL_ERROR "bag_sample_writer failed (${status}): ${err}")
 endif()
+# Without --msg the topic whose definition is not embedded cannot be decoded: status 1.
 execute_process(COMMAND node ${here}/read_bag.js ${WORK}/sample
+                RESULT_VARIABLE status OUTPUT_VARIABLE json ERROR_VARIABLE err)
+if(NOT status STREQUAL "1")
+  message(FATAL_ERROR "read_bag.js without --msg: status ${status}, expected 1:\n${err}\n${json}")
+endif()
+string(JSON twist_error ERROR_VARIABLE error GET "${json}" messages 5 error)
+if(NOT twist_error STREQUAL "geometry_msgs/msg/Twist: no embedded definition and no .msg file (--msg)")
+  message(FATAL_ERROR "read_bag.js without --msg: /twist error '${twist_error}' ${error}\n${json}")
+endif()
+execute_process(COMMAND node ${here}/read_bag.js ${WORK}/sample --msg ${here}/msg
                 RESULT_VARIABLE status OUTPUT_VARIABLE json ERROR_VARIABLE err)
 if(NOT status STREQUAL "0")
   message(FATAL_ERROR "read_bag.js failed (${status}):\n${err}\n${json}")
@@ -35,9 +47,9 @@ function(expect path want)
 endfunction()
 
 expect("files;0" "sample_0.db3")
-expect("message_count" "5")
+expect("message_count" "6")
 expect("start_ns" "1700000000000000000")
-expect("end_ns" "1700000000002000000")
+expect("end_ns" "1700000000003000000")
 string(JSON topics LENGTH "${json}" topics)
 expect("topics;0;name" "/chatter")
 expect("topics;0;type" "std_msgs/msg/String")
@@ -48,8 +60,11 @@ expect("topics;1;name" "/sample")
 expect("topics;1;type" "mocam_test/msg/Sample")
 expect("topics;1;count" "2")
 expect("topics;1;definition" "embedded")
-if(NOT topics EQUAL 2)
-  message(FATAL_ERROR "read_bag.js: ${topics} topics, expected 2")
+expect("topics;2;name" "/twist")
+expect("topics;2;type" "geometry_msgs/msg/Twist")
+expect("topics;2;definition" "msg")
+if(NOT topics EQUAL 3)
+  message(FATAL_ERROR "read_bag.js: ${topics} topics, expected 3")
 endif()
 # Storage order: as written.
 expect("messages;0;topic" "/chatter")
@@ -72,4 +87,14 @@ expect("messages;4;data;value" "0.5")
 expect("messages;4;data;label" "second")
 expect("messages;4;data;pair;0" "-10000000000")
 expect("messages;4;data;inner;flag" "1")
+expect("messages;4;trailing_bytes" "0")
+expect("messages;5;topic" "/twist")
+expect("messages;5;data;linear;x" "1")
+expect("messages;5;data;linear;y" "-2")
+expect("messages;5;data;linear;z" "0.5")
+expect("messages;5;data;angular;z" "0.125")
+expect("messages;5;trailing_bytes" "0")
+foreach(i RANGE 0 5)
+  expect("messages;${i};trailing_bytes" "0")
+endforeach()
 message(STATUS "read_bag.js decoded the BagWriter bag as written")
