@@ -2,6 +2,8 @@
 // versions 4 to 9, or without one.
 
 #include <algorithm>
+#include <cstring>
+#include <fstream>
 #include <map>
 #include <optional>
 #include <system_error>
@@ -30,6 +32,19 @@ void RequireColumns(Database& db, const std::string& table,
       throw BagError(db.file().string() + ": table '" + table + "' has no column '" + column + "'");
     }
   }
+}
+
+// A database in WAL mode (header bytes 18 and 19 are 2) without a -wal file holds everything
+// in the file itself, and no writer has it open (a writer in WAL mode keeps a -wal file).
+// Opened normally, SQLite would still create -wal and -shm files beside it; opened immutable,
+// it leaves the bag's directory as it was (the test bags of the repository among them).
+bool IdleWal(const std::filesystem::path& file) {
+  std::error_code error;
+  if (std::filesystem::exists(file.string() + "-wal", error)) return false;
+  std::ifstream in(file, std::ios::binary);
+  char header[20] = {};
+  if (!in.read(header, sizeof header)) return false;
+  return std::memcmp(header, "SQLite format 3", 16) == 0 && header[18] == 2 && header[19] == 2;
 }
 
 struct DbTopic {
@@ -61,7 +76,8 @@ struct BagReader::Impl {
   // Opens and checks one database; reads its topics, definitions and schema.
   File Open(const std::filesystem::path& path) {
     File f;
-    f.db = std::make_unique<Database>(path, Database::Mode::kReadOnly);
+    f.db = std::make_unique<Database>(
+        path, IdleWal(path) ? Database::Mode::kImmutable : Database::Mode::kReadOnly);
     Database& db = *f.db;
     try {
       db.Exec("PRAGMA schema_version;");

@@ -2,14 +2,44 @@
 
 #include <sqlite3.h>
 
+#include <cctype>
+#include <string>
 #include <utility>
 
 namespace mocam::bag::internal {
 
+namespace {
+
+// "file:" URI of `file` with `?immutable=1` (sqlite.org/uri.html): every byte that is not
+// unreserved or '/' percent-encoded.
+std::string ImmutableUri(const std::filesystem::path& file) {
+  static const char kHex[] = "0123456789ABCDEF";
+  std::string uri = "file:";
+  for (const char c : std::filesystem::absolute(file).string()) {
+    const auto u = static_cast<unsigned char>(c);
+    if (std::isalnum(u) != 0 || c == '/' || c == '-' || c == '_' || c == '.' || c == '~') {
+      uri += c;
+    } else {
+      uri += '%';
+      uri += kHex[u >> 4];
+      uri += kHex[u & 15];
+    }
+  }
+  return uri + "?immutable=1";
+}
+
+}  // namespace
+
 Database::Database(const std::filesystem::path& file, Mode mode) : file_(file) {
-  const int flags =
-      mode == Mode::kCreate ? SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE : SQLITE_OPEN_READONLY;
-  const int rc = sqlite3_open_v2(file.c_str(), &db_, flags, nullptr);
+  int rc = SQLITE_OK;
+  if (mode == Mode::kImmutable) {
+    rc = sqlite3_open_v2(ImmutableUri(file).c_str(), &db_, SQLITE_OPEN_READONLY | SQLITE_OPEN_URI,
+                         nullptr);
+  } else {
+    const int flags =
+        mode == Mode::kCreate ? SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE : SQLITE_OPEN_READONLY;
+    rc = sqlite3_open_v2(file.c_str(), &db_, flags, nullptr);
+  }
   if (rc != SQLITE_OK) {
     const std::string message = db_ != nullptr ? sqlite3_errmsg(db_) : sqlite3_errstr(rc);
     sqlite3_close(db_);

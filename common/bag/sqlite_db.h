@@ -20,7 +20,8 @@ class Statement;
 
 class Database {
  public:
-  enum class Mode { kCreate, kReadOnly };
+  /// kImmutable: read-only, and SQLite may assume nobody changes the file (no lock, no -shm).
+  enum class Mode { kCreate, kReadOnly, kImmutable };
   /// Throws BagError if the file cannot be opened (kReadOnly: also if it does not exist).
   Database(const std::filesystem::path& file, Mode mode);
   ~Database();

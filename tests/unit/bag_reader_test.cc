@@ -139,6 +139,9 @@ TEST(RosbagFixtures, TalkerDatabaseAlone) {
   EXPECT_EQ(info.topics[2].topic.offered_qos[0].deadline_ns, -1);
   EXPECT_EQ(info.topics[2].topic.offered_qos[0].liveliness_lease_duration_ns, -1);
   EXPECT_EQ(info.bag_size, 28672u);
+  // talker.db3 is in WAL mode: reading it leaves no -wal or -shm file in the repository.
+  EXPECT_FALSE(fs::exists(Fixture("talker") / "talker.db3-wal"));
+  EXPECT_FALSE(fs::exists(Fixture("talker") / "talker.db3-shm"));
 }
 
 TEST(RosbagFixtures, ConvertAVersion5WithoutSchemaTable) {
