@@ -36,3 +36,13 @@ target_link_libraries(mocam_ros2_qos_support PUBLIC mocam_dds PRIVATE mocam_warn
 mocam_add_test(ros2_qos_test SOURCES ros2_qos_test.cc LIBS mocam_ros2_qos_support LABELS unit)
 mocam_add_test(ros2_qos_dds_test SOURCES ros2_qos_dds_test.cc
                LIBS mocam_ros2_qos_support mocam_dds_test_support LABELS dds)
+
+# The embedded ROS 2 definitions (common/ros2): unit test, and a dump that
+# check_definitions.js parses with Foxglove's parser and uses to (de)serialise the fixtures.
+mocam_add_test(ros2_definitions_test SOURCES ros2_definitions_test.cc LIBS mocam_ros2_defs
+               LABELS unit)
+add_executable(ros2_definitions_dump dump_definitions.cc)
+target_link_libraries(ros2_definitions_dump PRIVATE mocam_ros2_defs nlohmann_json::nlohmann_json
+                      mocam_warnings)
+set_target_properties(ros2_definitions_dump PROPERTIES RUNTIME_OUTPUT_DIRECTORY
+                      ${CMAKE_BINARY_DIR}/tests)

@@ -26,7 +26,7 @@ case $mode in
       fi
     done
     mkdir -p "$(dirname "$out")"
-    node "$here/generate_fixtures.js" --msg "$here/msg" --idl "$src/idl/mocam.idl" --out "$out"
+    node "$here/generate_fixtures.js" --msg "$src/ros2/upstream" --idl "$src/idl/mocam.idl" --out "$out"
     echo "ros2 fixtures: wrote $out"
     ;;
   compare)
