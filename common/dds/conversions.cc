@@ -187,7 +187,7 @@ msg::Scenario ToMessage(const core::Scenario& scenario, const RunSettings& run) 
   i.stop_when_converged(in.stop_when_converged);
   i.stall_time_s(in.stall_time_s);
   i.stall_speed(in.stall_speed);
-  i.stall_L_rate(in.stall_L_rate);
+  i.stall_l_rate(in.stall_L_rate);
   i.stop_when_stalled(in.stop_when_stalled);
   m.integration(i);
   return m;
@@ -286,7 +286,7 @@ ScenarioAndRun FromMessage(const msg::Scenario& m) {
   in.stop_when_converged = i.stop_when_converged();
   in.stall_time_s = i.stall_time_s();
   in.stall_speed = i.stall_speed();
-  in.stall_L_rate = i.stall_L_rate();
+  in.stall_L_rate = i.stall_l_rate();
   in.stop_when_stalled = i.stop_when_stalled();
   return out;
 }

@@ -57,7 +57,8 @@ struct MessageTraits<nav_msgs::msg::Odometry> {
 /// instance, and acknowledges it, so it is lost for good; a writer fails the write with
 /// TIMEOUT. One uncontended lock per key prevents it; ctest
 /// bench.exchange_paper1_main_thread_writes (`dds_bench exchange --main-thread-writes`) keeps it
-/// so, and docs/PERFORMANCE.md has the figures.
+/// so, and docs/PERFORMANCE.md has the figures. No mocam type has a key today (ROS 2 tools match
+/// only unkeyed topics; docs/DDS.md), so Fast DDS never calls it; it guards any keyed type added.
 template <typename PubSubType>
 class KeySafeType : public PubSubType {
  public:

@@ -189,13 +189,16 @@ TopicQos ResumeQos() { return ReliableTransientLocal(1); }
 TopicQos ProcessStatusQos() {
   TopicQos q = ReliableTransientLocal(1);
   AutomaticLiveliness(&q, kDefaultLease);
-  // One instance per process; the Fast DDS default of 10 instances would drop processes.
-  for (fdds::ResourceLimitsQosPolicy* r :
-       {&q.writer.resource_limits(), &q.reader.resource_limits()}) {
-    r->max_instances = 1024;
-    r->max_samples_per_instance = 1;
-    r->max_samples = 1024;
-  }
+  // Unkeyed (rmw_fastrtps matches only unkeyed topics): each process has its own writer, whose
+  // keep last 1 is that process's latest status. A reader shares one history among all writers,
+  // so it keeps one sample per process: a late joiner is handed every process's latest at once.
+  q.writer.resource_limits().max_instances = 1;
+  q.writer.resource_limits().max_samples_per_instance = 1;
+  q.writer.resource_limits().max_samples = 1;
+  q.reader.history().depth = kMaxStatusProcesses;
+  q.reader.resource_limits().max_instances = 1;
+  q.reader.resource_limits().max_samples_per_instance = kMaxStatusProcesses;
+  q.reader.resource_limits().max_samples = kMaxStatusProcesses;
   return q;
 }
 

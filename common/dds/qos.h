@@ -13,7 +13,8 @@
 /// | rt/mocam/robot/<id>/pose   | best effort | volatile        | keep last 5  | default         |
 /// | rt/mocam/run_control       | reliable    | transient local | keep last 8  | default         |
 /// | rt/mocam/process_status    | reliable    | transient local | keep last 1  | automatic 500 ms|
-/// |                            |             |                 | per process  | (StatusQos)     |
+/// |                            |             |                 | per writer;  | (StatusQos)     |
+/// |                            |             |                 | readers 1024 |                 |
 ///
 /// The state topic has deadline = RunSettings::stale_timeout on both sides; in lock-step its
 /// writers keep the last 1024 samples and its readers keep all (StateQosForRun). Every reliable
@@ -81,7 +82,12 @@ TopicQos RunControlQos();
 /// Resume points (RobotResumeTopic): reliable, transient local, keep last 1, so a restarted
 /// agent gets the latest at once.
 TopicQos ResumeQos();
-/// rt/mocam/process_status: the latest status of every process (keyed by name).
+/// The most processes whose latest status a process-status reader holds at once: the depth of
+/// its (unkeyed, shared) history.
+inline constexpr std::int32_t kMaxStatusProcesses = 1024;
+/// rt/mocam/process_status: the latest status of every process. Not keyed (ROS 2 tools match
+/// only unkeyed topics): writers keep last 1 (one writer per process), readers keep the last
+/// kMaxStatusProcesses samples of all writers together, so a late joiner gets every process's.
 TopicQos ProcessStatusQos();
 
 /// ProcessStatusQos with liveliness where it is watched: the writer of `writer_role` (nullopt:

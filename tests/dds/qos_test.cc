@@ -100,6 +100,25 @@ TEST(StatusQos, OnlyTheRecordersWriterIsWatched) {
   }
 }
 
+// Process status is unkeyed: one writer per process keeps its latest status, and a reader's one
+// shared history holds the latest of every process a late joiner is handed at once.
+TEST(StatusQos, ReadersKeepTheLatestStatusOfEveryProcess) {
+  for (const std::optional<ProcessRole> role :
+       {std::optional<ProcessRole>(), std::optional<ProcessRole>(ProcessRole::kRecorder),
+        std::optional<ProcessRole>(ProcessRole::kAgent)}) {
+    const TopicQos q = StatusQos(role);
+    EXPECT_EQ(q.writer.history().kind, fdds::KEEP_LAST_HISTORY_QOS);
+    EXPECT_EQ(q.writer.history().depth, 1);
+    EXPECT_EQ(q.writer.durability().kind, fdds::TRANSIENT_LOCAL_DURABILITY_QOS);
+    EXPECT_EQ(q.reader.durability().kind, fdds::TRANSIENT_LOCAL_DURABILITY_QOS);
+    EXPECT_EQ(q.reader.history().kind, fdds::KEEP_LAST_HISTORY_QOS);
+    EXPECT_GE(q.reader.history().depth, kMaxStatusProcesses);
+    EXPECT_GE(q.reader.resource_limits().max_samples, kMaxStatusProcesses);
+    EXPECT_GE(q.reader.resource_limits().max_samples_per_instance, kMaxStatusProcesses);
+  }
+  EXPECT_GE(kMaxStatusProcesses, 1024);
+}
+
 // Data-sharing: allowed on the state topics in both modes and for every reader, off on the
 // others; LimitDataSharing turns it off for a participant that does not allow it.
 TEST(StateQos, DataSharingIsAllowedOnStateTopicsOnly) {
