@@ -63,9 +63,9 @@ const internal::EmbeddedMsg* Find(std::string_view ros_type) {
   return it != end && it->type == ros_type ? it : nullptr;
 }
 
-// The message types a .msg text uses, as "pkg/msg/Type", sorted (rosbag2 keeps them in a
-// std::set): the first token of every line that is a type followed by an optional array
-// suffix and white space, not a primitive. A bare "Type" is of `package`; "pkg/Type" gets /msg/.
+// The message types a .msg text uses, named as rosbag2 names them ("pkg/Type"; a bare "Type" is
+// of `package`), sorted (rosbag2 keeps them in a std::set): the first token of every line that
+// is a type followed by an optional array suffix and white space, and not a primitive.
 std::set<std::string> Dependencies(std::string_view text, std::string_view package) {
   std::set<std::string> deps;
   for (std::string_view line : Split(text, "\n")) {
@@ -85,11 +85,8 @@ std::set<std::string> Dependencies(std::string_view text, std::string_view packa
     }
     if (i >= line.size() || (line[i] != ' ' && line[i] != '\t')) continue;
     if (Primitives().count(type) > 0) continue;
-    const std::vector<std::string_view> parts = Split(type, "/");
-    if (parts.size() == 1) {
-      deps.insert(std::string(package) + "/msg/" + std::string(type));
-    } else if (parts.size() == 2) {
-      deps.insert(std::string(parts[0]) + "/msg/" + std::string(parts[1]));
+    if (type.find('/') == std::string_view::npos) {
+      deps.insert(std::string(package) + "/" + std::string(type));
     } else {
       deps.insert(std::string(type));
     }
@@ -97,12 +94,21 @@ std::set<std::string> Dependencies(std::string_view text, std::string_view packa
   return deps;
 }
 
+// "pkg/Type" → "pkg/msg/Type", the key of the embedded table; other forms unchanged.
+std::string FullName(const std::string& name) {
+  const std::vector<std::string_view> parts = Split(name, "/");
+  if (parts.size() != 2) return name;
+  return std::string(parts[0]) + "/msg/" + std::string(parts[1]);
+}
+
 }  // namespace
 
 std::optional<std::string> ConcatenatedDefinition(std::string_view ros_type) {
   const internal::EmbeddedMsg* root = Find(ros_type);
   if (root == nullptr) return std::nullopt;
-  // Depth-first, each dependency once, in the order rosbag2's get_full_text appends them.
+  // Depth-first, each dependency once, in the order and with the "MSG: pkg/Type" names that
+  // rosbag2's get_full_text writes (its documentation shows pkg/msg/Type, but its writer names
+  // a dependency as the .msg spells it, and @foxglove/rosmsg resolves "std_msgs/Header" only so).
   std::set<std::string> seen;
   bool complete = true;
   std::function<std::string(const internal::EmbeddedMsg&)> append =
@@ -110,8 +116,8 @@ std::optional<std::string> ConcatenatedDefinition(std::string_view ros_type) {
         std::string out = msg.text;
         const std::string_view type = msg.type;
         for (const std::string& dep : Dependencies(msg.text, type.substr(0, type.find('/')))) {
-          if (!seen.insert(dep).second) continue;
-          const internal::EmbeddedMsg* found = Find(dep);
+          if (!seen.insert(FullName(dep)).second) continue;
+          const internal::EmbeddedMsg* found = Find(FullName(dep));
           if (found == nullptr) {
             complete = false;
             continue;

@@ -13,8 +13,11 @@
 namespace mocam::ros2 {
 
 /// "mocam/msg/RobotState" → the ROS 2 concatenated definition: the type's .msg text, then for
-/// every type it uses (depth-first, each once) a line of 80 '=', a line "MSG: pkg/msg/Type", and
-/// that .msg text (the form rosbag2 stores and Foxglove reads). nullopt if not known.
+/// every type it uses (depth-first, each once) a line of 80 '=', a line "MSG: pkg/Type", and
+/// that .msg text (the form rosbag2 stores, encoding "ros2msg", and Foxglove reads). The names
+/// after "MSG: " are spelled as rosbag2's writer spells them, "geometry_msgs/Pose" (no "/msg/"):
+/// @foxglove/rosmsg resolves a field "std_msgs/Header" only against "MSG: std_msgs/Header".
+/// nullopt if not known (the type must be given as "pkg/msg/Type").
 std::optional<std::string> ConcatenatedDefinition(std::string_view ros_type);
 
 /// "mocam::msg::dds_::RobotState_" ↔ "mocam/msg/RobotState"; nullopt if not of that form.

@@ -1,10 +1,15 @@
 # tests/ros2: ROS 2 compatibility of the robot-facing endpoints, checked against the real ROS 2
 # definitions (docs/DDS.md, "ROS 2 compatibility, checked").
 #  * ros2.fixtures.generate (fixture setup): tests/ros2/generate_fixtures.js checks idl/mocam.idl
-#    against the .msg files in tests/ros2/msg and writes CDR fixtures with an independent ROS 2
-#    serialiser. Needs node and `npm ci` in tests/ros2; fails without them.
+#    against the .msg files of ros2/upstream (the real ROS 2 ones) and ros2/mocam (mocam's
+#    package, also against rosidl's naming rules) and writes CDR fixtures with an independent
+#    ROS 2 serialiser. Needs node and `npm ci` in tests/ros2; fails without them.
 #  * ros2.fixtures.checked_in: the regenerated fixtures equal tests/ros2/fixtures.json.
+#  * ros2.fixtures.rejects_mismatches: broken copies of ros2/mocam (a rosidl-invalid name, a
+#    bound, a type, a constant, a missing field) fail the comparison, each naming its cause.
 #  * ros2_wire_test: mocam's bytes equal the fixtures' and decode to their values (no DDS).
+#  * ros2_definitions_test, ros2.definitions.foxglove: the definitions built into mocam
+#    (common/ros2) in rosbag2's form, parsed by Foxglove's parser and (de)serialising the fixtures.
 #  * ros2_qos_test: the request/offer rules against ROS 2's profiles, type names, no key (no DDS);
 #    ros2_qos_dds_test: the same endpoints on one confined participant (domain 217).
 set(MOCAM_ROS2_FIXTURES ${CMAKE_CURRENT_BINARY_DIR}/fixtures.json)
@@ -20,8 +25,12 @@ add_test(NAME ros2.fixtures.checked_in
 set_tests_properties(ros2.fixtures.checked_in PROPERTIES FIXTURES_REQUIRED ros2_fixtures
                      LABELS unit)
 
+add_test(NAME ros2.fixtures.rejects_mismatches
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fixtures.sh mismatches ${PROJECT_SOURCE_DIR})
+set_tests_properties(ros2.fixtures.rejects_mismatches PROPERTIES LABELS unit TIMEOUT 120)
+
 add_executable(ros2_wire_test ros2_wire_test.cc)
-target_link_libraries(ros2_wire_test PRIVATE GTest::gtest_main mocam_msgs
+target_link_libraries(ros2_wire_test PRIVATE GTest::gtest_main mocam_msgs mocam_ros2_defs
                       nlohmann_json::nlohmann_json mocam_warnings)
 target_compile_definitions(ros2_wire_test PRIVATE MOCAM_ROS2_FIXTURES="${MOCAM_ROS2_FIXTURES}")
 set_target_properties(ros2_wire_test PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
@@ -46,3 +55,8 @@ target_link_libraries(ros2_definitions_dump PRIVATE mocam_ros2_defs nlohmann_jso
                       mocam_warnings)
 set_target_properties(ros2_definitions_dump PROPERTIES RUNTIME_OUTPUT_DIRECTORY
                       ${CMAKE_BINARY_DIR}/tests)
+add_test(NAME ros2.definitions.foxglove
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fixtures.sh definitions ${PROJECT_SOURCE_DIR}
+                 $<TARGET_FILE:ros2_definitions_dump> ${MOCAM_ROS2_FIXTURES})
+set_tests_properties(ros2.definitions.foxglove PROPERTIES FIXTURES_REQUIRED ros2_fixtures
+                     LABELS unit TIMEOUT 120)

@@ -26,8 +26,11 @@ std::string MsgFile(const std::string& ros_type) {
   return text.str();
 }
 
+// rosbag2's delimiter before a dependency: its writer names it "pkg/Type" (no "/msg/").
 std::string Delimiter(const std::string& ros_type) {
-  return "\n" + std::string(80, '=') + "\nMSG: " + ros_type + "\n";
+  const std::string name =
+      ros_type.substr(0, ros_type.find('/')) + "/" + ros_type.substr(ros_type.rfind('/') + 1);
+  return "\n" + std::string(80, '=') + "\nMSG: " + name + "\n";
 }
 
 TEST(Ros2DefinitionsTest, EmbedsEveryMessageOfTheRepository) {
