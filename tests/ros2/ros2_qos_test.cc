@@ -151,6 +151,18 @@ TEST(Ros2QosTest, RobotFacingTypesAreUnkeyed) {
   EXPECT_FALSE(nav_msgs::msg::OdometryPubSubType().m_isGetKeyDefined);
 }
 
+// The same for mocam's own topics, so that `ros2 topic echo` and `ros2 bag record` match them.
+TEST(Ros2QosTest, MocamTypesAreUnkeyedWithRos2Names) {
+  EXPECT_FALSE(msg::ScenarioPubSubType().m_isGetKeyDefined);
+  EXPECT_FALSE(msg::RobotStatePubSubType().m_isGetKeyDefined);
+  EXPECT_FALSE(msg::RunControlPubSubType().m_isGetKeyDefined);
+  EXPECT_FALSE(msg::ProcessStatusPubSubType().m_isGetKeyDefined);
+  EXPECT_STREQ(msg::ScenarioPubSubType().getName(), "mocam::msg::dds_::Scenario_");
+  EXPECT_STREQ(msg::RobotStatePubSubType().getName(), "mocam::msg::dds_::RobotState_");
+  EXPECT_STREQ(msg::RunControlPubSubType().getName(), "mocam::msg::dds_::RunControl_");
+  EXPECT_STREQ(msg::ProcessStatusPubSubType().getName(), "mocam::msg::dds_::ProcessStatus_");
+}
+
 // The names DDS matches on: ROS 2's "<pkg>::msg::dds_::<Type>_".
 TEST(Ros2QosTest, RobotFacingTypesHaveRos2Names) {
   EXPECT_STREQ(geometry_msgs::msg::TwistPubSubType().getName(), "geometry_msgs::msg::dds_::Twist_");
