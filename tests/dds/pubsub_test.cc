@@ -5,7 +5,12 @@
 #include <gtest/gtest.h>
 
 #include <condition_variable>
+#include <map>
+#include <memory>
 #include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
 
 #include "common/dds/conversions.h"
 #include "common/dds/identity.h"
@@ -148,6 +153,53 @@ TEST_F(PubSubTest, LateJoiningReaderReceivesTheScenario) {
   }
   ASSERT_EQ(got.size(), 1u);
   EXPECT_EQ(got[0].data.run_id(), kRun + 1);
+}
+
+// ProcessStatus has no key: each process's own writer keeps its latest status (keep last 1,
+// transient local), and a late reader's one history must hold them all at once. The reader
+// takes only after they have arrived, so a history shorter than the number of writers would
+// lose statuses.
+TEST_F(PubSubTest, LateStatusReaderGetsTheLatestStatusOfEveryProcess) {
+  constexpr int kProcesses = 40;
+  auto launcher = Make("mocam/launcher", test::kDomainStatusLateJoiner);
+  std::vector<std::unique_ptr<Writer<msg::ProcessStatus>>> writers;
+  for (int i = 0; i < kProcesses; ++i) {
+    writers.push_back(std::make_unique<Writer<msg::ProcessStatus>>(
+        launcher, std::string(kProcessStatusTopic), StatusQos(ProcessRole::kAgent).writer));
+    msg::ProcessStatus s;
+    s.process_name("mocam/agent/p" + std::to_string(i));
+    s.run_id(kRun);
+    s.state(0);  // PROCESS_JOINED, superseded below
+    ASSERT_TRUE(writers.back()->Write(s));
+    s.state(2);  // PROCESS_RUNNING
+    s.step(static_cast<std::uint64_t>(i));
+    ASSERT_TRUE(writers.back()->Write(s));
+  }
+
+  auto coordinator = Make("mocam/coordinator", test::kDomainStatusLateJoiner);
+  Reader<msg::ProcessStatus> reader(coordinator, std::string(kProcessStatusTopic),
+                                    StatusQos(std::nullopt).reader);
+  ASSERT_TRUE(reader.WaitForMatched(kProcesses, kTimeout));
+  // Held, untaken, in the reader's history: a history of fewer samples never gets there.
+  const auto t0 = Clock::now();
+  while (reader.get()->get_unread_count() < static_cast<std::uint64_t>(kProcesses) &&
+         Clock::now() - t0 < kTimeout) {
+    std::this_thread::sleep_for(milliseconds(10));  // polls the condition, no fixed wait
+  }
+  EXPECT_EQ(reader.get()->get_unread_count(), static_cast<std::uint64_t>(kProcesses));
+  std::vector<Reader<msg::ProcessStatus>::Sample> got;
+  reader.Take(&got);
+  std::map<std::string, std::vector<std::uint64_t>> steps;
+  for (const auto& g : got) {
+    EXPECT_EQ(g.data.state(), 2) << g.data.process_name().to_string();
+    steps[g.data.process_name().to_string()].push_back(g.data.step());
+  }
+  EXPECT_EQ(got.size(), static_cast<std::size_t>(kProcesses));
+  ASSERT_EQ(steps.size(), static_cast<std::size_t>(kProcesses));
+  for (int i = 0; i < kProcesses; ++i) {
+    EXPECT_EQ(steps["mocam/agent/p" + std::to_string(i)],
+              std::vector<std::uint64_t>{static_cast<std::uint64_t>(i)});
+  }
 }
 
 TEST_F(PubSubTest, StateSamplesFlowWithTheirSenderIdentity) {
