@@ -23,6 +23,36 @@ Guid ToGuid(const frtps::GUID_t& guid) {
 
 Guid ToGuid(const frtps::InstanceHandle_t& handle) { return ToGuid(frtps::iHandle2GUID(handle)); }
 
+namespace {
+
+std::int64_t DurationNs(const eprosima::fastrtps::Duration_t& d) {
+  if (d == eprosima::fastrtps::c_TimeInfinite) return -1;
+  return static_cast<std::int64_t>(d.seconds) * 1'000'000'000 + d.nanosec;
+}
+
+OfferedQos OfferedQosOf(const eprosima::fastdds::dds::WriterQos& q) {
+  OfferedQos o;
+  o.reliable = q.m_reliability.kind == fdds::RELIABLE_RELIABILITY_QOS;
+  o.transient_local = q.m_durability.kind != fdds::VOLATILE_DURABILITY_QOS;
+  o.deadline_ns = DurationNs(q.m_deadline.period);
+  o.lifespan_ns = DurationNs(q.m_lifespan.duration);
+  switch (q.m_liveliness.kind) {
+    case fdds::AUTOMATIC_LIVELINESS_QOS:
+      o.liveliness = OfferedQos::Liveliness::kAutomatic;
+      break;
+    case fdds::MANUAL_BY_PARTICIPANT_LIVELINESS_QOS:
+      o.liveliness = OfferedQos::Liveliness::kManualByParticipant;
+      break;
+    case fdds::MANUAL_BY_TOPIC_LIVELINESS_QOS:
+      o.liveliness = OfferedQos::Liveliness::kManualByTopic;
+      break;
+  }
+  o.liveliness_lease_ns = DurationNs(q.m_liveliness.lease_duration);
+  return o;
+}
+
+}  // namespace
+
 // Discovery only: the status mask of the participant is none, so entity events never reach it.
 class Participant::Listener : public fdds::DomainParticipantListener {
  public:
@@ -51,6 +81,25 @@ class Participant::Listener : public fdds::DomainParticipantListener {
       callback = owner_->discovery_callback_;
     }
     if (callback) callback(name, alive);
+  }
+
+  void on_publisher_discovery(fdds::DomainParticipant*,
+                              frtps::WriterDiscoveryInfo&& info) override {
+    DiscoveredWriter w;
+    w.guid = ToGuid(info.info.guid());
+    w.topic = info.info.topicName().to_string();
+    w.type = info.info.typeName().to_string();
+    w.qos = OfferedQosOf(info.info.m_qos);
+    w.alive = info.status == frtps::WriterDiscoveryInfo::DISCOVERED_WRITER ||
+              info.status == frtps::WriterDiscoveryInfo::CHANGED_QOS_WRITER;
+    // Under the lock, so that SetWriterDiscoveryCallback's replay and this call never overlap.
+    std::lock_guard<std::mutex> lock(owner_->mutex_);
+    if (w.alive) {
+      owner_->writers_[w.guid] = w;
+    } else {
+      owner_->writers_.erase(w.guid);
+    }
+    if (owner_->writer_callback_) owner_->writer_callback_(w);
   }
 
  private:
@@ -138,6 +187,13 @@ std::optional<std::string> Participant::SenderOf(const frtps::InstanceHandle_t& 
   if (auto name = senders_.Find(prefix)) return name;
   if (grace.count() <= 0) return std::nullopt;
   return senders_.WaitFind(prefix, grace);
+}
+
+void Participant::SetWriterDiscoveryCallback(WriterDiscoveryCallback callback) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  writer_callback_ = std::move(callback);
+  if (!writer_callback_) return;
+  for (const auto& [guid, writer] : writers_) writer_callback_(writer);
 }
 
 void Participant::SetDiscoveryCallback(DiscoveryCallback callback) {

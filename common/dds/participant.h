@@ -33,6 +33,7 @@
 #include <string>
 #include <vector>
 
+#include "common/dds/discovered_writer.h"
 #include "common/dds/guid.h"
 #include "common/dds/participant_options.h"
 #include "common/dds/participant_qos.h"
@@ -48,6 +49,8 @@ class Participant : public std::enable_shared_from_this<Participant> {
  public:
   /// A remote participant appeared (alive = true) or left / was dropped (alive = false).
   using DiscoveryCallback = std::function<void(const std::string& name, bool alive)>;
+  /// A remote writer was discovered (alive) or removed (not alive).
+  using WriterDiscoveryCallback = std::function<void(const DiscoveredWriter& writer)>;
 
   /// Resolves `options` against the environment and creates the participant.
   /// Throws DdsConfigError (bad option, refused or failed creation).
@@ -85,6 +88,11 @@ class Participant : public std::enable_shared_from_this<Participant> {
   /// before creating endpoints; it must not block.
   void SetDiscoveryCallback(DiscoveryCallback callback);
 
+  /// Calls `callback` for every remote writer discovered so far (kept from the participant's
+  /// creation, so none is missed however late this is set), then from a Fast DDS thread for
+  /// every writer discovered or removed later. It must not block nor create or delete entities.
+  void SetWriterDiscoveryCallback(WriterDiscoveryCallback callback);
+
   /// The topic `topic_name` of type `type` (registered on first use); one Topic per name.
   /// Throws DdsConfigError if the name is in use with another type.
   eprosima::fastdds::dds::Topic* GetTopic(const std::string& topic_name,
@@ -103,6 +111,8 @@ class Participant : public std::enable_shared_from_this<Participant> {
   std::unique_ptr<Listener> listener_;
   mutable std::mutex mutex_;
   DiscoveryCallback discovery_callback_;
+  std::map<Guid, DiscoveredWriter> writers_;  // remote writers alive, by GUID
+  WriterDiscoveryCallback writer_callback_;
   std::map<std::string, eprosima::fastdds::dds::Topic*> topics_;
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;

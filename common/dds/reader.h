@@ -50,6 +50,9 @@ struct SampleMeta {
   std::chrono::steady_clock::time_point received{};
   /// The writer's source timestamp, ns since the Unix epoch (the writer's clock).
   std::int64_t source_unix_ns = 0;
+  /// When this process received it, ns since the Unix epoch (SampleInfo::reception_timestamp,
+  /// or the wall clock at the take where Fast DDS leaves it unset).
+  std::int64_t reception_unix_ns = 0;
 };
 
 /// The admission filter's view of a received state sample.
@@ -168,6 +171,12 @@ class Reader {
       meta->writer = ToGuid(info.publication_handle);
       meta->sender = participant_->SenderOf(info.publication_handle);
       meta->source_unix_ns = static_cast<std::int64_t>(info.source_timestamp.to_ns());
+      meta->reception_unix_ns = static_cast<std::int64_t>(info.reception_timestamp.to_ns());
+      if (meta->reception_unix_ns <= 0) {
+        meta->reception_unix_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
+                                      std::chrono::system_clock::now().time_since_epoch())
+                                      .count();
+      }
       return true;
     }
     return false;

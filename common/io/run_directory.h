@@ -14,6 +14,7 @@ inline constexpr const char* kSummaryFileName = "summary.json";     ///< summary
 inline constexpr const char* kFiguresScriptName = "figures.gp";     ///< figures.h
 inline constexpr const char* kPathsFigureName = "paths.png";        ///< the paper's Figs. 3/5
 inline constexpr const char* kLyapunovFigureName = "lyapunov.png";  ///< the paper's Figs. 4/6
+inline constexpr const char* kBagDirName = "bag";  ///< the run's rosbag2 bag (a directory)
 
 /// `dir`/`name` (no separator added when `dir` is empty or already ends with '/').
 inline std::string RunFile(const std::string& dir, const std::string& name) {

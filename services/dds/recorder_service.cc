@@ -19,6 +19,7 @@
 #include "common/io/trace_csv.h"
 #include "common/runtime/recording_end.h"
 #include "services/dds/admission_report.h"
+#include "services/dds/bag_recording.h"
 #include "services/dds/control_readers.h"
 #include "services/dds/inbox.h"
 #include "services/dds/participant_factory.h"
@@ -312,6 +313,11 @@ int RunRecorder(const RecorderOptions& options) {
   InstallStopSignals();
   auto participant =
       MakeParticipant(options.dds, dds::ParticipantName({dds::ProcessRole::kRecorder, "", ""}));
+  std::unique_ptr<BagRecording> bag;
+  if (options.bag) {
+    bag = StartRunBag(participant, io::RunFile(options.out_dir, io::kBagDirName));
+    if (!bag) return 2;
+  }
   Inbox inbox;
   StatusWriter status(participant, dds::ProcessRole::kRecorder, "");
   ControlReaders control(participant, &inbox, /*scenario=*/true, /*control=*/true,
