@@ -40,10 +40,10 @@ set_target_properties(mocam_msgs PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # --- pure logic ------------------------------------------------------------------------------
 add_library(mocam_dds_logic STATIC
-  guid.cc identity.cc participant_id.cc participant_options.cc robot_state.cc run_settings.cc sender_registry.cc
+  bag_topics.cc guid.cc identity.cc participant_id.cc participant_options.cc robot_state.cc run_settings.cc sender_registry.cc
   state_filter.cc topics.cc)
 target_include_directories(mocam_dds_logic PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(mocam_dds_logic PUBLIC mocam_core PRIVATE mocam_warnings)
+target_link_libraries(mocam_dds_logic PUBLIC mocam_core PRIVATE mocam_ros2_defs mocam_warnings)
 
 # --- profiles built into the library ---------------------------------------------------------
 # deploy/profiles/*.xml become string constants, so a mocam binary never depends on finding a

@@ -11,6 +11,7 @@
 #include "services/cli/dds_options.h"
 #include "services/cli/log_option.h"
 #include "services/dds/agent_service.h"
+#include "services/dds/bag_record_service.h"
 #include "services/dds/coordinator_service.h"
 #include "services/dds/recorder_service.h"
 #include "services/dds/robot_service.h"
@@ -150,6 +151,7 @@ std::function<int()> SetupRecorder(CLI::App& app) {
   app.add_option("--out", o->out_dir, "directory for trace.csv, summary.json and figures")
       ->required();
   app.add_flag("!--no-plot", o->plot, "do not draw the figures");
+  app.add_flag("!--no-bag", o->bag, "do not record the run's topics into the bag DIR/bag");
   auto timeout = std::make_shared<int>(120);
   app.add_option("--scenario-timeout", *timeout, "seconds to wait for the scenario")
       ->check(CLI::Range(1, 86400));
@@ -159,6 +161,22 @@ std::function<int()> SetupRecorder(CLI::App& app) {
   return [o, timeout, level] {
     o->scenario_timeout = std::chrono::seconds(*timeout);
     return Guarded("recorder", "", *level, [&] { return services::RunRecorder(*o); });
+  };
+}
+
+std::function<int()> SetupRecord(CLI::App& app) {
+  auto o = std::make_shared<services::RecordOptions>();
+  app.add_option("--out", o->out_dir, "the bag directory to create (must not exist)")->required();
+  services::AddDdsOptions(app, &o->dds);
+  auto level = std::make_shared<std::string>();
+  AddLogLevelOption(app, level.get());
+  app.footer(
+      "Records every ROS 2 topic of the running team (robot states, scenario, run control,\n"
+      "process status, ROS 2 robots' command and pose topics) into a rosbag2 bag, until the\n"
+      "run's DONE or STOP, or Ctrl-C. Publishes nothing: no process waits for it.\n"
+      "docs/OUTPUTS.md, \"The bag\".");
+  return [o, level] {
+    return Guarded("record", "", *level, [&] { return services::RunRecord(*o); });
   };
 }
 
@@ -175,6 +193,9 @@ const RegisterCommand kRobot{
 const RegisterCommand kRecorder{
     {"recorder", "Record every robot's state into trace.csv, summary.json and figures (DDS)", 42,
      SetupRecorder}};
+const RegisterCommand kRecord{
+    {"record", "Record a running team's topics into a rosbag2 bag, passively (DDS)", 44,
+     SetupRecord}};
 
 }  // namespace
 }  // namespace mocam::cli
