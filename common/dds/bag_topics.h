@@ -22,9 +22,9 @@ struct BagTopicPlan {
 
 /// Why a discovered topic is not recorded.
 enum class BagSkip {
-  kNotRos,         ///< not a ROS 2 topic name (no "rt/" prefix): a DDS-only topic
-  kInternal,       ///< a robot's lock-step stage or resume topic, internal to the run
-  kUnknownType,    ///< a type with no ROS 2 name or no embedded definition
+  kNotRos,       ///< not a ROS 2 topic name (no "rt/" prefix): a DDS-only topic
+  kInternal,     ///< a robot's lock-step stage or resume topic, internal to the run
+  kUnknownType,  ///< a type with no ROS 2 name or no embedded definition
 };
 
 /// The bag topic of DDS topic `dds_topic` of DDS type `dds_type`, or why it is not recorded.

@@ -17,7 +17,7 @@ namespace mocam::dds {
 struct OfferedQos {
   enum class Liveliness { kAutomatic, kManualByParticipant, kManualByTopic };
   bool reliable = true;
-  bool transient_local = false;  ///< transient local or stronger
+  bool transient_local = false;   ///< transient local or stronger
   std::int64_t deadline_ns = -1;  ///< -1: infinite
   std::int64_t lifespan_ns = -1;
   Liveliness liveliness = Liveliness::kAutomatic;

@@ -26,13 +26,14 @@ fdds::DataReaderQos ReaderQosFor(const dds::OfferedQos& offered) {
   fdds::DataReaderQos q = fdds::DATAREADER_QOS_DEFAULT;
   q.reliability().kind =
       offered.reliable ? fdds::RELIABLE_RELIABILITY_QOS : fdds::BEST_EFFORT_RELIABILITY_QOS;
-  q.durability().kind =
-      offered.transient_local ? fdds::TRANSIENT_LOCAL_DURABILITY_QOS : fdds::VOLATILE_DURABILITY_QOS;
+  q.durability().kind = offered.transient_local ? fdds::TRANSIENT_LOCAL_DURABILITY_QOS
+                                                : fdds::VOLATILE_DURABILITY_QOS;
   q.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
   q.history().depth = kReaderDepth;
   q.resource_limits().max_instances = 1024;  // ProcessStatus: one per process
   q.resource_limits().max_samples_per_instance = kReaderDepth;
-  q.resource_limits().max_samples = 8 * kReaderDepth;
+  q.resource_limits().max_samples =
+      q.resource_limits().max_instances * q.resource_limits().max_samples_per_instance;
   q.liveliness().kind = fdds::AUTOMATIC_LIVELINESS_QOS;
   q.liveliness().lease_duration = eprosima::fastrtps::c_TimeInfinite;
   return q;
@@ -106,8 +107,7 @@ BagRecording::BagRecording(std::shared_ptr<dds::Participant> participant,
     : participant_(std::move(participant)), writer_(dir, options) {
   thread_ = std::thread([this] { Run(); });
   // Replays the writers already discovered, then reports new ones on Fast DDS threads.
-  participant_->SetWriterDiscoveryCallback(
-      [this](const dds::DiscoveredWriter& w) { Push(w); });
+  participant_->SetWriterDiscoveryCallback([this](const dds::DiscoveredWriter& w) { Push(w); });
 }
 
 BagRecording::~BagRecording() { Close(); }
@@ -216,12 +216,12 @@ void BagRecording::OnWriter(const dds::DiscoveredWriter& w) {
   topic_index_.emplace(w.topic, index);
   writers_seen_.insert(w.guid);
   try {
-    readers_.push_back(factory->second(
-        participant_, w.topic, ReaderQosFor(w.qos),
-        [this, index](std::int64_t receive_ns, std::int64_t publish_ns,
-                      std::vector<std::uint8_t> data) {
-          Push(Sample{index, receive_ns, publish_ns, std::move(data)});
-        }));
+    readers_.push_back(
+        factory->second(participant_, w.topic, ReaderQosFor(w.qos),
+                        [this, index](std::int64_t receive_ns, std::int64_t publish_ns,
+                                      std::vector<std::uint8_t> data) {
+                          Push(Sample{index, receive_ns, publish_ns, std::move(data)});
+                        }));
   } catch (const std::exception& e) {
     log::Error("bag: cannot subscribe to " + w.topic + ": " + e.what());
     return;

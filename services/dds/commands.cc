@@ -175,9 +175,8 @@ std::function<int()> SetupRecord(CLI::App& app) {
       "process status, ROS 2 robots' command and pose topics) into a rosbag2 bag, until the\n"
       "run's DONE or STOP, or Ctrl-C. Publishes nothing: no process waits for it.\n"
       "docs/OUTPUTS.md, \"The bag\".");
-  return [o, level] {
-    return Guarded("record", "", *level, [&] { return services::RunRecord(*o); });
-  };
+  return
+      [o, level] { return Guarded("record", "", *level, [&] { return services::RunRecord(*o); }); };
 }
 
 const RegisterCommand kCoordinator{
@@ -193,9 +192,9 @@ const RegisterCommand kRobot{
 const RegisterCommand kRecorder{
     {"recorder", "Record every robot's state into trace.csv, summary.json and figures (DDS)", 42,
      SetupRecorder}};
-const RegisterCommand kRecord{
-    {"record", "Record a running team's topics into a rosbag2 bag, passively (DDS)", 44,
-     SetupRecord}};
+const RegisterCommand kRecord{{"record",
+                               "Record a running team's topics into a rosbag2 bag, passively (DDS)",
+                               44, SetupRecord}};
 
 }  // namespace
 }  // namespace mocam::cli

@@ -14,7 +14,9 @@ add_executable(mocam_rogue rogue.cc)
 target_link_libraries(mocam_rogue PRIVATE mocam_services mocam_warnings)
 add_executable(mocam_robot_standin robot_standin.cc)
 target_link_libraries(mocam_robot_standin PRIVATE mocam_services mocam_warnings)
-set_target_properties(mocam_trace_compare mocam_rogue mocam_robot_standin PROPERTIES
+add_executable(mocam_bag_check bag_check.cc)
+target_link_libraries(mocam_bag_check PRIVATE mocam_bag mocam_dds mocam_io mocam_warnings)
+set_target_properties(mocam_trace_compare mocam_rogue mocam_robot_standin mocam_bag_check PROPERTIES
   RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
 
 execute_process(COMMAND unshare --mount --propagation private -- true
@@ -49,7 +51,7 @@ function(mocam_integration_test name)
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(integration.${name} PROPERTIES
     LABELS integration RUN_SERIAL ${serial} TIMEOUT 600
-    ENVIRONMENT "MOCAM=$<TARGET_FILE:mocam>;MOCAM_TRACE_COMPARE=$<TARGET_FILE:mocam_trace_compare>;MOCAM_ROGUE=$<TARGET_FILE:mocam_rogue>;MOCAM_ROBOT_STANDIN=$<TARGET_FILE:mocam_robot_standin>;MOCAM_DOMAIN_ID=${domain};${ARG_ENV}")
+    ENVIRONMENT "MOCAM=$<TARGET_FILE:mocam>;MOCAM_TRACE_COMPARE=$<TARGET_FILE:mocam_trace_compare>;MOCAM_ROGUE=$<TARGET_FILE:mocam_rogue>;MOCAM_ROBOT_STANDIN=$<TARGET_FILE:mocam_robot_standin>;MOCAM_BAG_CHECK=$<TARGET_FILE:mocam_bag_check>;MOCAM_DOMAIN_ID=${domain};${ARG_ENV}")
 endfunction()
 
 set(S ${PROJECT_SOURCE_DIR}/deploy/scenarios)
