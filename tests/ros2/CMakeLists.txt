@@ -46,3 +46,15 @@ target_link_libraries(ros2_definitions_dump PRIVATE mocam_ros2_defs nlohmann_jso
                       mocam_warnings)
 set_target_properties(ros2_definitions_dump PROPERTIES RUNTIME_OUTPUT_DIRECTORY
                       ${CMAKE_BINARY_DIR}/tests)
+
+# ros2.read_bag: a bag of BagWriter (common/bag) decoded by the independent reader read_bag.js
+# (@foxglove/rosbag2-web, @foxglove/rosmsg2-serialization) from its embedded definitions
+# (tests/ros2/read_bag_check.cmake). Needs node and `npm ci` in tests/ros2, like the fixtures.
+add_executable(bag_sample_writer bag_sample_writer.cc)
+target_link_libraries(bag_sample_writer PRIVATE mocam_bag mocam_warnings)
+add_test(NAME ros2.read_bag
+         COMMAND ${CMAKE_COMMAND} -DWRITER=$<TARGET_FILE:bag_sample_writer>
+                 -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/read_bag
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/read_bag_check.cmake)
+set_tests_properties(ros2.read_bag PROPERTIES FIXTURES_REQUIRED ros2_fixtures LABELS unit
+                     TIMEOUT 120)
