@@ -195,10 +195,12 @@ set(MOCAM_IT_DOMAIN 139)
 mocam_integration_test(run_fleet_unicycle_hunter_ros2 SCRIPT fleet_team_run.sh
   ARGS ${T}/ros2-hunter-short.yaml
        ${PROJECT_SOURCE_DIR}/deploy/fleets/paper-scenario-2-unicycle-hunter.fleet.yaml hunter:body
-  ENV VIA_RUN=1 EXPECT_LIMITS_HELD=1)
+  ENV VIA_RUN=1 EXPECT_LIMITS_HELD=1
+      "EXPECT_BAG=/tb3_1/cmd_vel=geometry_msgs/msg/TwistStamped /tb3_1/odom=nav_msgs/msg/Odometry /mocam/robot/hunter/state=mocam/msg/RobotState /mocam/robot/prey/state=mocam/msg/RobotState")
 mocam_integration_test(run_fleet_mixed_team_two_ros2 SCRIPT fleet_team_run.sh
   ARGS ${T}/mixed-team-short.yaml ${T}/mixed-team-short.fleet.yaml hunter_a1:body hunter_a2:world
-  ENV VIA_RUN=1 EXPECT_LIMITS_HELD=1)
+  ENV VIA_RUN=1 EXPECT_LIMITS_HELD=1
+      "EXPECT_BAG=/tb3_2/cmd_vel=geometry_msgs/msg/TwistStamped /tb3_2/odom=nav_msgs/msg/Odometry /omni_1/cmd_vel=geometry_msgs/msg/Twist /mocap/omni_1/pose=geometry_msgs/msg/PoseStamped")
 
 # Stalls (docs/MATH.md I): a shadowee boxed by obstacles ends "stalled", in lock-step equal to
 # `mocam simulate` to the bit, and in real time. Domains 210 and 216, fixed.
@@ -220,3 +222,11 @@ set(MOCAM_IT_DOMAIN 198)
 mocam_integration_test(run_fleet_observed_prey_lawn_mower SCRIPT observed_run.sh
   ARGS ${T}/observed-prey.yaml ${T}/observed-prey-lawn-mower.fleet.yaml prey hunter
   ENV "PATH_CHECK=moved 3")
+
+# The bags of a run (docs/OUTPUTS.md, "The bag"): a lock-step `mocam run` of paper scenario 2 at
+# h = 0.05 s (about 6 s), its own bag against its trace, `mocam record` joining it late and one
+# killed by SIGKILL mid-run; both readers, mocam's and tests/ros2/read_bag.js (needs `npm ci` in
+# tests/ros2). Domain 142, fixed (232..239, past the port formula's limit, do not work).
+set(MOCAM_IT_DOMAIN 141)
+mocam_integration_test(bag_lockstep_run SCRIPT bag_run.sh
+  ARGS ${T}/paper-scenario-2-step-0.05.yaml)

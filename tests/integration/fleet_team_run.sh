@@ -14,6 +14,7 @@
 # its limit and some limit is reached (limits_check.py); at the end each robot's last command,
 # the zero its agent sent on leaving, is zero, and the robot exits 0 on SIGTERM (VIA_RUN: the
 # launcher stops it; the last-command line, which it writes only on leaving cleanly, is checked).
+# EXPECT_BAG="TOPIC=TYPE ..." also checks that the run's bag (DIR/bag) holds those topics.
 here=$(cd "$(dirname "$0")" && pwd)
 source "$here/lib.sh"
 scenario=$1; fleet=$2; shift 2
@@ -83,4 +84,11 @@ for entry in "${ros2[@]}"; do
   grep -qE "${LOG_LINE}${zero}" "$WORK/robot_$id.log" ||
     fail "the last command robot $id received is not zero"
 done
+if [[ -n ${EXPECT_BAG:-} ]]; then
+  # The run's bag: each TOPIC=TYPE of EXPECT_BAG recorded (the ROS 2 robots' command and pose
+  # topics under their fleet names and ROS types), every message decoded.
+  expects=()
+  for e in $EXPECT_BAG; do expects+=(--expect "$e"); done
+  "$MOCAM_BAG_CHECK" "$WORK/run/bag" "${expects[@]}" || fail "the run's bag"
+fi
 echo "PASS"
