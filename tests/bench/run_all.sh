@@ -17,7 +17,7 @@
 #      processes, the shared-memory transport against data-sharing, alternating (about 2 minutes);
 #   5. scale: tests/bench/scale.sh, N robot processes in real time (scale_bench). By default the
 #      one row of the 100-robot target: discovery server (root; without root the local profile),
-#      N = 100, 20 Hz, η = 0, about 2 minutes. MOCAM_BENCH_SCALE=grid runs scale.sh's whole
+#      N = 100, 20 Hz, η = 0, about 2 minutes, recorded as a bag (states published and in it). MOCAM_BENCH_SCALE=grid runs scale.sh's whole
 #      default grid instead (about 30 minutes); MOCAM_SCALE_* variables set in the environment
 #      are passed on and override either (docs/PERFORMANCE.md "Scale on one host").
 #
@@ -52,7 +52,7 @@ SCALE=$BUILD/tests/bench/scale_bench
 MOCAM=$BUILD/bin/mocam
 skip() { [[ ",$SKIP," == *",$1,"* ]]; }
 needed=("$CORE" "$DDS" "$MOCAM")
-skip scale || needed+=("$SCALE")
+skip scale || needed+=("$SCALE" "$BUILD/tests/mocam_bag_check")
 for f in "${needed[@]}"; do
   if [[ ! -x $f ]]; then
     echo "run_all.sh: $f is missing; build first: cmake --build $BUILD -j2" >&2
@@ -230,6 +230,12 @@ for r in scale:
         r["label"], r["eta"], r["cpu_cores"]["agent"]["mean"], r.get("load_before", "?")),
         ("%.2f%%" % (100 * r["missed_share"])) if r["ready"] else "not ready",
         "", "", "< 1%%: %s" % ("met" if ok else "NOT met"))
+    b = r.get("bag")
+    row("scale (100 robots, 20 Hz)", "%s, eta %g: states lost to the bag, of %s published (recorder %.3f cores, peak %.1f MB)" % (
+        r["label"], r["eta"], b["published"] if b else "?", r["cpu_cores"]["recorder"]["max"],
+        r["peak_rss_mb"]["recorder"]["max"]),
+        str(b["lost"]) if b else "no bag", "", "",
+        "0: %s" % ("met" if b and b["lost"] == 0 and b["published"] > 0 else "NOT met"))
 if scale:
     peak = max((r["peak_rss_mb"]["agent"]["max"] for r in scale if r["ready"]), default=0.0)
     row("scale", "largest agent peak RSS (MB), over %d runs" % len(scale), "%.1f" % peak, "", "",

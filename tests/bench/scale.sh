@@ -14,8 +14,13 @@
 # one `scale_bench run` each, and prints one table. Builds nothing: build first, e.g.
 #
 #   cmake -S . -B build-scale -DCMAKE_BUILD_TYPE=Release
-#   cmake --build build-scale -j2 --target mocam scale_bench
+#   cmake --build build-scale -j2 --target mocam scale_bench mocam_bag_check
 #   tests/bench/scale.sh build-scale
+#
+# Every run is recorded as a bag too (the recorder's DIR/bag, docs/OUTPUTS.md "The bag"): the
+# table gives the recorder's CPU (cores: CPU seconds per second of the run) and the states lost
+# to the bag (mocam_bag_check --sequences: published, by the writers' sequence numbers, minus
+# those in the bag).
 #
 # Environment (all optional): MOCAM_SCALE_MODES ("local multicast server"), MOCAM_SCALE_N
 # ("2 8 32 64 100"), MOCAM_SCALE_RATES ("20 50"), MOCAM_SCALE_ETAS ("0 1"), MOCAM_SCALE_SECONDS
@@ -41,11 +46,12 @@ DOMAIN=${MOCAM_SCALE_DOMAIN:-150}
 MAX_ETA1_N=${MOCAM_SCALE_MAX_ETA1_N:-100}
 BENCH=$BUILD/tests/bench/scale_bench
 MOCAM=$BUILD/bin/mocam
+BAG_CHECK=$BUILD/tests/mocam_bag_check
 TESTBED=$ROOT/deploy/netns/testbed.sh
 
 die() { echo "scale.sh: $*" >&2; exit 2; }
-for f in "$BENCH" "$MOCAM"; do
-  [[ -x $f ]] || die "$f is missing; build first: cmake --build $BUILD -j2 --target mocam scale_bench"
+for f in "$BENCH" "$MOCAM" "$BAG_CHECK"; do
+  [[ -x $f ]] || die "$f is missing; build first: cmake --build $BUILD -j2 --target mocam scale_bench mocam_bag_check"
 done
 [[ $DOMAIN =~ ^[0-9]+$ ]] && ((DOMAIN >= 150 && DOMAIN <= 170)) || die "MOCAM_SCALE_DOMAIN must be 150..170"
 for m in $MODES; do
@@ -116,6 +122,18 @@ for mode in $MODES; do
           --label "$mode" --out "$OUT/$name" --json "$OUT/$name.json" | tee -a "$OUT/summary.txt"
         set -e
         [[ $mode == server ]] && server_down
+        # States published and in the run's bag, into the run's JSON.
+        "$BAG_CHECK" "$OUT/$name/bag" --sequences >"$OUT/$name.bag.txt" 2>&1 || true
+        python3 - "$OUT/$name.json" "$OUT/$name.bag.txt" <<'EOF' || true
+import json, re, sys
+r = json.load(open(sys.argv[1]))
+m = re.search(r"states: (\d+) robots, published (\d+), in the bag (\d+), lost (\d+)",
+              open(sys.argv[2]).read())
+r["bag"] = ({"robots": int(m[1]), "published": int(m[2]), "in_bag": int(m[3]), "lost": int(m[4])}
+            if m else None)
+json.dump(r, open(sys.argv[1], "w"), indent=2)
+EOF
+        grep -h "^states: " "$OUT/$name.bag.txt" | tee -a "$OUT/summary.txt" || true
         # The run's output directory is not needed (trace and figures of a benchmark team).
         rm -rf "${OUT:?}/$name"
       done
@@ -137,7 +155,8 @@ for p in sorted(glob.glob(os.path.join(out, "*.json"))):
 order = {"local": 0, "multicast": 1, "server": 2}
 rows.sort(key=lambda r: (order.get(r["label"], 9), r["eta"], r["rate_hz"], r["robots"]))
 hdr = ("discovery", "eta", "Hz", "N", "ready s", "missed %", "worst %", "agent CPU mean/max",
-       "agent RSS peak mean/max MB", "coord/rec peak MB", "run cores", "other cores", "load 1m before/after")
+       "agent RSS peak mean/max MB", "coord/rec peak MB", "rec CPU", "bag lost/published",
+       "run cores", "other cores", "load 1m before/after")
 def f(v, d=2):
     return "-" if v is None or v < 0 else ("%.*f" % (d, v))
 table = []
@@ -150,6 +169,8 @@ for r in rows:
                   "%.3f / %.3f" % (a["mean"], a["max"]),
                   "%.1f / %.1f" % (h["mean"], h["max"]),
                   "%.1f / %.1f" % (r["peak_rss_mb"]["coordinator"]["max"], r["peak_rss_mb"]["recorder"]["max"]),
+                  "%.3f" % r["cpu_cores"]["recorder"]["max"],
+                  "%d / %d" % (r["bag"]["lost"], r["bag"]["published"]) if r.get("bag") else "no bag",
                   f(r["run_cores"]), f(r["other_cores"]),
                   "%s / %s" % (r["load_before"].split()[0], r["load_after"].split()[0])))
 w = [max(len(x[i]) for x in table + [hdr]) for i in range(len(hdr))]
@@ -162,6 +183,12 @@ t100 = [r for r in rows if r["robots"] == 100 and r["rate_hz"] == 20]
 for r in t100:
     ok = r["ready"] and 0 <= r["missed_share"] < 0.01
     print("target 100 robots at 20 Hz, < 1 %% missed (%s, eta %g): %s" % (r["label"], r["eta"], "met" if ok else "NOT met"))
+    b = r.get("bag")
+    print("target 100 robots at 20 Hz recorded, 0 states lost (%s, eta %g): %s" % (
+        r["label"], r["eta"], ("met (%d of %d in the bag; recorder %.3f cores, peak %.1f MB)" % (
+            b["in_bag"], b["published"], r["cpu_cores"]["recorder"]["max"],
+            r["peak_rss_mb"]["recorder"]["max"]) if b and b["lost"] == 0 and b["published"] > 0
+         else "NOT met (%s)" % (b if b else "no bag"))))
 mem = [r["peak_rss_mb"]["agent"]["max"] for r in rows if r["ready"]]
 if mem:
     print("target <= 40 MB resident per robot process: largest agent peak %.1f MB -> %s" % (max(mem), "met" if max(mem) <= 40 else "NOT met"))

@@ -3,8 +3,10 @@
 // (dds::FromCdr); every --expect topic is there with that type and at least one message; with
 // --lockstep every robot state topic holds each committed step from 0 to its last without a
 // gap; with --trace every row's robot positions are the x, y of that robot's RobotState at the
-// row's t, to the bit. Prints the topics and counts; exit 0 if all holds, 1 if not, 2 on bad
-// input.
+// row's t, to the bit; with --sequences no state is missing: each robot's states carry its
+// writer's sequence numbers 1, 2, … (per incarnation), so those up to the largest in the bag
+// were published, and each must be in it (tests/bench/scale.sh: "published" and "lost").
+// Prints the topics and counts; exit 0 if all holds, 1 if not, 2 on bad input.
 
 #include <cstdio>
 #include <cstdlib>
@@ -56,12 +58,13 @@ int main(int argc, char** argv) {
   if (argc < 2) {
     std::fprintf(stderr,
                  "usage: mocam_bag_check BAG [--trace TRACE.csv] [--expect TOPIC=TYPE]... "
-                 "[--lockstep]\n");
+                 "[--lockstep] [--sequences]\n");
     return 2;
   }
   const std::string bag_path = argv[1];
   std::string trace_path;
   bool lockstep = false;
+  bool sequences = false;
   std::map<std::string, std::string> expected;
   for (int i = 2; i < argc; ++i) {
     const std::string a = argv[i];
@@ -69,6 +72,8 @@ int main(int argc, char** argv) {
       trace_path = argv[++i];
     } else if (a == "--lockstep") {
       lockstep = true;
+    } else if (a == "--sequences") {
+      sequences = true;
     } else if (a == "--expect" && i + 1 < argc) {
       const std::string e = argv[++i];
       const auto eq = e.find('=');
@@ -106,6 +111,8 @@ int main(int argc, char** argv) {
     // robot id -> t -> position; robot id -> committed steps
     std::map<std::string, std::map<double, XY>> states;
     std::map<std::string, std::set<std::uint64_t>> steps;
+    // (robot id, incarnation) -> sequence numbers
+    std::map<std::pair<std::string, std::uint64_t>, std::set<std::uint64_t>> seqs;
     std::uint64_t decoded = 0;
     std::uint64_t undecoded = 0;
     reader.ForEach({}, [&](const Message& m) {
@@ -129,6 +136,7 @@ int main(int argc, char** argv) {
         }
         states[id][s.t()] = {s.x(), s.y()};
         steps[id].insert(s.step());
+        seqs[{id, s.incarnation()}].insert(s.sequence_number());
       }
       return true;
     });
@@ -145,6 +153,19 @@ int main(int argc, char** argv) {
         }
         std::printf("  %s: steps 0..%llu\n", id.c_str(), static_cast<unsigned long long>(last));
       }
+    }
+    if (sequences) {
+      std::uint64_t published = 0;
+      std::uint64_t in_bag = 0;
+      for (const auto& [key, s] : seqs) {
+        published += *s.rbegin();
+        in_bag += s.size();
+      }
+      std::printf("states: %zu robots, published %llu, in the bag %llu, lost %llu\n", steps.size(),
+                  static_cast<unsigned long long>(published),
+                  static_cast<unsigned long long>(in_bag),
+                  static_cast<unsigned long long>(published - in_bag));
+      if (in_bag != published) Fail(std::to_string(published - in_bag) + " states lost");
     }
     if (!trace_path.empty()) {
       const mocam::io::TraceTable trace = mocam::io::ReadTraceCsv(trace_path);
