@@ -11,6 +11,10 @@ foreach(name identity_test initial_peers_test participant_options_test sender_re
   mocam_add_test(${name} SOURCES ${name}.cc LIBS mocam_dds_logic LABELS unit)
 endforeach()
 
+# What the bag recorder records of a discovered writer (pure, with the embedded ROS 2 definitions).
+mocam_add_test(bag_topics_test SOURCES bag_topics_test.cc LIBS mocam_dds_logic mocam_ros2_defs
+               LABELS unit)
+
 # Generated types and CDR, but no participant.
 mocam_add_test(conversions_test SOURCES conversions_test.cc LIBS mocam_dds_test_support
                LABELS unit)
