@@ -9,6 +9,21 @@
 
 namespace mocam::services {
 
+dds::ScenarioAndRun CheckedRunOfScenario(const msg::Scenario& message) {
+  dds::ScenarioAndRun run = dds::FromMessage(message);
+  core::ValidateScenario(run.scenario);
+  const std::vector<std::string> errors = dds::ValidateRunSettings(run.run);
+  if (!errors.empty()) throw std::invalid_argument(errors.front());
+  // The message carries the run's settings apart from the scenario; checks of the scenario's
+  // run block (runtime::ValidateFleetAgainst) must see the run as it is.
+  run.scenario.run.mode =
+      run.run.mode == dds::RunMode::kRealtime ? core::RunMode::kRealtime : core::RunMode::kLockstep;
+  run.scenario.run.control_rate_hz = run.run.control_rate_hz;
+  run.scenario.run.time_scale = run.run.time_scale;
+  run.scenario.run.stale_timeout_ms = static_cast<int>(run.run.stale_timeout.count());
+  return run;
+}
+
 std::optional<dds::ScenarioAndRun> WaitForScenario(Inbox* inbox,
                                                    std::chrono::steady_clock::time_point deadline,
                                                    std::vector<InboxEvent>* pending) {
@@ -22,19 +37,7 @@ std::optional<dds::ScenarioAndRun> WaitForScenario(Inbox* inbox,
     for (InboxEvent& e : events) {
       if (const auto* m = std::get_if<msg::Scenario>(&e)) {
         try {
-          dds::ScenarioAndRun run = dds::FromMessage(*m);
-          core::ValidateScenario(run.scenario);
-          const std::vector<std::string> errors = dds::ValidateRunSettings(run.run);
-          if (!errors.empty()) throw std::invalid_argument(errors.front());
-          // The message carries the run's settings apart from the scenario; checks of the
-          // scenario's run block (runtime::ValidateFleetAgainst) must see the run as it is.
-          run.scenario.run.mode = run.run.mode == dds::RunMode::kRealtime
-                                      ? core::RunMode::kRealtime
-                                      : core::RunMode::kLockstep;
-          run.scenario.run.control_rate_hz = run.run.control_rate_hz;
-          run.scenario.run.time_scale = run.run.time_scale;
-          run.scenario.run.stale_timeout_ms = static_cast<int>(run.run.stale_timeout.count());
-          found = std::move(run);
+          found = CheckedRunOfScenario(*m);
         } catch (const std::exception& error) {
           LogWarn(std::string("rejected a scenario sample: ") + error.what());
         }

@@ -12,6 +12,12 @@
 
 namespace mocam::services {
 
+/// The run a scenario message announces, converted and checked with core::ValidateScenario, its
+/// run block set to the run's settings (as WaitForScenario returns it). Throws
+/// std::exception (dds::ConversionError, core::ScenarioError, std::invalid_argument) naming
+/// what is wrong.
+dds::ScenarioAndRun CheckedRunOfScenario(const msg::Scenario& message);
+
 /// Waits for a valid scenario (converted and checked with core::ValidateScenario); a bad one is
 /// logged and ignored. The scenario's run block is set to the run's settings (mode, rate, time
 /// scale, stale timeout: what the coordinator runs, command-line overrides included). Other
