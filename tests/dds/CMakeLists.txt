@@ -53,3 +53,8 @@ mocam_add_test(robot_service_test SOURCES robot_service_test.cc
                LIBS mocam_dds_test_support mocam_runtime LABELS dds)
 target_compile_definitions(robot_service_test PRIVATE MOCAM_BINARY="$<TARGET_FILE:mocam>")
 add_dependencies(robot_service_test mocam)
+
+# `mocam summary BAG` (services/dds/run_from_bag.h): a lock-step run's files rebuilt from its bag
+# equal the recorder's; no participant.
+mocam_add_test(run_from_bag_test SOURCES run_from_bag_test.cc
+               LIBS mocam_dds_test_support mocam_services LABELS unit)
