@@ -22,6 +22,7 @@ if(TARGET mocam_dds)
   target_link_libraries(mocam_services
     PUBLIC mocam_dds mocam_bag mocam_runtime mocam_core mocam_io mocam_log PRIVATE mocam_warnings)
   target_sources(mocam PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/dds/commands.cc
+                               ${CMAKE_CURRENT_SOURCE_DIR}/dds/bag_commands.cc
                                ${CMAKE_CURRENT_SOURCE_DIR}/cli/dds_options.cc)
   target_link_libraries(mocam PRIVATE mocam_services)
 endif()

@@ -66,8 +66,8 @@ int DrawRun(const std::string& dir) {
 int CopyRun(const fs::path& trace, const fs::path& scenario, const std::string& out) {
   std::error_code ec;
   fs::create_directories(out, ec);
-  for (const auto& [from, name] : {std::pair{trace, io::kTraceFileName},
-                                   std::pair{scenario, io::kScenarioFileName}}) {
+  for (const auto& [from, name] :
+       {std::pair{trace, io::kTraceFileName}, std::pair{scenario, io::kScenarioFileName}}) {
     const fs::path to = fs::path(out) / name;
     if (!ec && !fs::equivalent(from, to, ec)) {
       ec.clear();
@@ -107,8 +107,8 @@ int RunPlot(const std::string& path, const std::string& out) {
   }
   if (fs::is_directory(path, ec)) {
     if (out.empty()) return DrawRun(path);
-    const int copied = CopyRun(fs::path(path) / io::kTraceFileName,
-                               fs::path(path) / io::kScenarioFileName, out);
+    const int copied =
+        CopyRun(fs::path(path) / io::kTraceFileName, fs::path(path) / io::kScenarioFileName, out);
     return copied != kExitOk ? copied : DrawRun(out);
   }
   if (fs::is_regular_file(path, ec)) {

@@ -47,7 +47,7 @@ const bool kBagHookSet = [] {
 }();
 
 const RegisterCommand kSummary{
-    {"summary", "Rebuild a run's trace, summary and figures from its bag", 31, SetupSummary}};
+    {"summary", "Rebuild a run's trace, summary and figures from its bag", 45, SetupSummary}};
 
 }  // namespace
 }  // namespace mocam::cli

@@ -31,8 +31,8 @@ enum class TopicKind { kScenario, kRunControl, kState };
 
 /// The bag's receive timestamp on the recording's clock: only differences matter.
 Clock::time_point AtOf(std::int64_t receive_ns) {
-  return Clock::time_point(std::chrono::duration_cast<Clock::duration>(
-      std::chrono::nanoseconds(receive_ns)));
+  return Clock::time_point(
+      std::chrono::duration_cast<Clock::duration>(std::chrono::nanoseconds(receive_ns)));
 }
 
 /// A writer GUID standing for robot `robot`'s agent of incarnation `incarnation` (a bag keeps
@@ -100,9 +100,9 @@ class BagFeed {
       const std::uint64_t incarnation = a->data.incarnation();
       const dds::Guid writer = StandInWriter(source.robot, incarnation);
       if (source.incarnation && *source.incarnation != incarnation) {
-        recording_->OnEvent(WriterLost{StandInWriter(source.robot, *source.incarnation),
-                                       a->topic_robot_id, false},
-                            at);
+        recording_->OnEvent(
+            WriterLost{StandInWriter(source.robot, *source.incarnation), a->topic_robot_id, false},
+            at);
         ++restarts_;
       }
       source.incarnation = incarnation;

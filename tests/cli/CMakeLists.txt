@@ -85,7 +85,7 @@ set_tests_properties(cli.validate.missing_file cli.validate.help cli.validate.no
 # sub-command belongs here too: cli.help.listed fails until it is.
 set(MOCAM_SUBCOMMANDS validate fleet simulate plot run)
 if(TARGET mocam_dds)
-  list(APPEND MOCAM_SUBCOMMANDS coordinator agent recorder robot)
+  list(APPEND MOCAM_SUBCOMMANDS coordinator agent recorder robot summary)
 endif()
 set(MOCAM_COMMAND_LINE_CHECK ${CMAKE_CURRENT_SOURCE_DIR}/command_line_check.cmake)
 string(JOIN "|" subcommands ${MOCAM_SUBCOMMANDS})
@@ -133,3 +133,14 @@ foreach(case lockstep_scenario scenario_time_scale time_scale_option mode_option
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(cli.run.fleet_refused.${case} PROPERTIES LABELS cli TIMEOUT 60)
 endforeach()
+
+# `mocam summary BAG` / `mocam plot BAG` on a bag that is not a mocam run's (a rosbag2 fixture)
+# and on a missing path: status 2, the reason on stderr.
+if(TARGET mocam_dds)
+  add_test(NAME cli.bag_rebuild_refusals
+    COMMAND ${CMAKE_COMMAND} -DMOCAM=$<TARGET_FILE:mocam>
+            -DBAG=${PROJECT_SOURCE_DIR}/tests/data/rosbag2/talker
+            -DOUT=${CMAKE_CURRENT_BINARY_DIR}/bag_rebuild_refusals
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/bag_rebuild_check.cmake)
+  set_tests_properties(cli.bag_rebuild_refusals PROPERTIES LABELS cli TIMEOUT 30)
+endif()

@@ -118,9 +118,10 @@ std::string Slurp(const fs::path& p) {
 class RunFromBagTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("mocam_run_from_bag_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
-            "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    dir_ =
+        fs::temp_directory_path() /
+        ("mocam_run_from_bag_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
+         "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
@@ -169,9 +170,8 @@ class RunFromBagTest : public ::testing::Test {
       }
       auto [it, added] = topics.emplace(r.topic, 0);
       if (added) it->second = writer.AddTopic(TopicOf(r.topic, type), {type, "ros2msg", "", ""});
-      const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
-                          r.at.time_since_epoch())
-                          .count();
+      const auto ns =
+          std::chrono::duration_cast<std::chrono::nanoseconds>(r.at.time_since_epoch()).count();
       writer.Write(it->second, ns, ns, cdr.data(), cdr.size());
     }
     writer.Close();
