@@ -20,7 +20,7 @@ if(TARGET mocam_dds)
   add_library(mocam_services STATIC ${MOCAM_SERVICES_SOURCES})
   target_include_directories(mocam_services PUBLIC ${PROJECT_SOURCE_DIR})
   target_link_libraries(mocam_services
-    PUBLIC mocam_dds mocam_bag mocam_runtime mocam_core mocam_io mocam_log PRIVATE mocam_warnings)
+    PUBLIC mocam_dds mocam_bag mocam_ros2_defs mocam_runtime mocam_core mocam_io mocam_log PRIVATE mocam_warnings)
   target_sources(mocam PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/dds/commands.cc
                                ${CMAKE_CURRENT_SOURCE_DIR}/dds/bag_commands.cc
                                ${CMAKE_CURRENT_SOURCE_DIR}/cli/dds_options.cc)

@@ -6,8 +6,8 @@
 
 #include "common/core/index.h"
 #include "common/dds/conversions.h"
-#include "common/runtime/recording_end.h"
 #include "common/io/run_directory.h"
+#include "common/runtime/recording_end.h"
 #include "services/dds/bag_recording.h"
 #include "services/dds/control_readers.h"
 #include "services/dds/inbox.h"

@@ -85,7 +85,7 @@ set_tests_properties(cli.validate.missing_file cli.validate.help cli.validate.no
 # sub-command belongs here too: cli.help.listed fails until it is.
 set(MOCAM_SUBCOMMANDS validate fleet simulate plot bag run)
 if(TARGET mocam_dds)
-  list(APPEND MOCAM_SUBCOMMANDS coordinator agent recorder robot summary)
+  list(APPEND MOCAM_SUBCOMMANDS coordinator agent recorder robot record summary replay)
 endif()
 set(MOCAM_COMMAND_LINE_CHECK ${CMAKE_CURRENT_SOURCE_DIR}/command_line_check.cmake)
 string(JOIN "|" subcommands ${MOCAM_SUBCOMMANDS})
