@@ -220,3 +220,15 @@ set(MOCAM_IT_DOMAIN 198)
 mocam_integration_test(run_fleet_observed_prey_lawn_mower SCRIPT observed_run.sh
   ARGS ${T}/observed-prey.yaml ${T}/observed-prey-lawn-mower.fleet.yaml prey hunter
   ENV "PATH_CHECK=moved 3")
+
+# A run's bag reproduces it (bag_replay_run.sh): `mocam summary BAG` rebuilds trace.csv,
+# summary.json and scenario.yaml byte for byte, and `mocam replay BAG` into a fresh recorder
+# records the same trace. Fixed domains 143, 144 (the brief's 240..247 are past the port
+# formula's limit, 232).
+add_test(NAME integration.bag_replay_lockstep
+  COMMAND ${MOCAM_IT_LAUNCH} ${CMAKE_CURRENT_SOURCE_DIR}/bag_replay_run.sh
+          ${S}/paper-scenario-1.yaml 3 --mode lockstep
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(integration.bag_replay_lockstep PROPERTIES
+  LABELS integration RUN_SERIAL $<NOT:$<BOOL:${MOCAM_IT_PARALLEL}>> TIMEOUT 300
+  ENVIRONMENT "MOCAM=$<TARGET_FILE:mocam>;MOCAM_DOMAIN_ID=143")
