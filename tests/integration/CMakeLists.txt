@@ -232,3 +232,10 @@ add_test(NAME integration.bag_replay_lockstep
 set_tests_properties(integration.bag_replay_lockstep PROPERTIES
   LABELS integration RUN_SERIAL $<NOT:$<BOOL:${MOCAM_IT_PARALLEL}>> TIMEOUT 300
   ENVIRONMENT "MOCAM=$<TARGET_FILE:mocam>;MOCAM_DOMAIN_ID=143")
+add_test(NAME integration.bag_replay_realtime
+  COMMAND ${MOCAM_IT_LAUNCH} ${CMAKE_CURRENT_SOURCE_DIR}/bag_replay_run.sh
+          ${S}/paper-scenario-2.yaml 20 --mode realtime --time-scale 10 --rate 50
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(integration.bag_replay_realtime PROPERTIES
+  LABELS integration RUN_SERIAL $<NOT:$<BOOL:${MOCAM_IT_PARALLEL}>> TIMEOUT 300
+  ENVIRONMENT "MOCAM=$<TARGET_FILE:mocam>;MOCAM_DOMAIN_ID=144")

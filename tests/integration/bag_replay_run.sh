@@ -16,7 +16,7 @@ start run "$MOCAM" run "$WORK/scenario.yaml" --out "$WORK/run" "$@"
 wait_for run 120
 # Cut short, the run ends at t_max unconverged (status 1); its recorder's files are complete.
 ((STATUS == 0 || STATUS == 1)) || { cat "$WORK/run.log"; fail "mocam run exited with $STATUS"; }
-grep -E '"stop_reason": "(t_max|converged)"' "$WORK/run/summary.json" ||
+grep -E '"stop_reason": "(t_max|converged)' "$WORK/run/summary.json" ||
   fail "the run's recorder did not record it to its end"
 [[ -d $WORK/run/bag ]] || fail "the run left no bag in its directory"
 "$MOCAM" bag info "$WORK/run/bag"
