@@ -239,3 +239,18 @@ add_test(NAME integration.bag_replay_realtime
 set_tests_properties(integration.bag_replay_realtime PROPERTIES
   LABELS integration RUN_SERIAL $<NOT:$<BOOL:${MOCAM_IT_PARALLEL}>> TIMEOUT 300
   ENVIRONMENT "MOCAM=$<TARGET_FILE:mocam>;MOCAM_DOMAIN_ID=144")
+
+# A recorded robot's odometry drives an observed shadowee (bag_observed_run.sh): a bag of
+# nav_msgs/msg/Odometry on the circle (mocam_odometry_bag), `mocam replay` into `mocam run
+# --fleet` with the prey `plant: observed`; the hunter captures it. Fixed domain 145.
+add_executable(mocam_odometry_bag odometry_bag.cc)
+target_link_libraries(mocam_odometry_bag PRIVATE mocam_dds mocam_bag mocam_ros2_defs
+                      mocam_warnings)
+set_target_properties(mocam_odometry_bag PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+add_test(NAME integration.bag_replay_observed_prey
+  COMMAND ${MOCAM_IT_LAUNCH} ${CMAKE_CURRENT_SOURCE_DIR}/bag_observed_run.sh
+          ${T}/observed-prey.yaml ${T}/observed-prey-odometry-bag.fleet.yaml
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(integration.bag_replay_observed_prey PROPERTIES
+  LABELS integration RUN_SERIAL $<NOT:$<BOOL:${MOCAM_IT_PARALLEL}>> TIMEOUT 300
+  ENVIRONMENT "MOCAM=$<TARGET_FILE:mocam>;MOCAM_ODOMETRY_BAG=$<TARGET_FILE:mocam_odometry_bag>;MOCAM_DOMAIN_ID=145")
