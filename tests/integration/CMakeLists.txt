@@ -230,3 +230,37 @@ mocam_integration_test(run_fleet_observed_prey_lawn_mower SCRIPT observed_run.sh
 set(MOCAM_IT_DOMAIN 141)
 mocam_integration_test(bag_lockstep_run SCRIPT bag_run.sh
   ARGS ${T}/paper-scenario-2-step-0.05.yaml)
+
+# A run's bag reproduces it (bag_replay_run.sh): `mocam summary BAG` rebuilds trace.csv,
+# summary.json and scenario.yaml byte for byte, and `mocam replay BAG` into a fresh recorder
+# records the same trace. Fixed domains 143, 144 (the brief's 240..247 are past the port
+# formula's limit, 232).
+add_test(NAME integration.bag_replay_lockstep
+  COMMAND ${MOCAM_IT_LAUNCH} ${CMAKE_CURRENT_SOURCE_DIR}/bag_replay_run.sh
+          ${S}/paper-scenario-1.yaml 3 --mode lockstep
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(integration.bag_replay_lockstep PROPERTIES
+  LABELS integration RUN_SERIAL $<NOT:$<BOOL:${MOCAM_IT_PARALLEL}>> TIMEOUT 300
+  ENVIRONMENT "MOCAM=$<TARGET_FILE:mocam>;MOCAM_DOMAIN_ID=143")
+add_test(NAME integration.bag_replay_realtime
+  COMMAND ${MOCAM_IT_LAUNCH} ${CMAKE_CURRENT_SOURCE_DIR}/bag_replay_run.sh
+          ${S}/paper-scenario-2.yaml 20 --mode realtime --time-scale 10 --rate 50
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(integration.bag_replay_realtime PROPERTIES
+  LABELS integration RUN_SERIAL $<NOT:$<BOOL:${MOCAM_IT_PARALLEL}>> TIMEOUT 300
+  ENVIRONMENT "MOCAM=$<TARGET_FILE:mocam>;MOCAM_DOMAIN_ID=144")
+
+# A recorded robot's odometry drives an observed shadowee (bag_observed_run.sh): a bag of
+# nav_msgs/msg/Odometry on the circle (mocam_odometry_bag), `mocam replay` into `mocam run
+# --fleet` with the prey `plant: observed`; the hunter captures it. Fixed domain 145.
+add_executable(mocam_odometry_bag odometry_bag.cc)
+target_link_libraries(mocam_odometry_bag PRIVATE mocam_dds mocam_bag mocam_ros2_defs
+                      mocam_warnings)
+set_target_properties(mocam_odometry_bag PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+add_test(NAME integration.bag_replay_observed_prey
+  COMMAND ${MOCAM_IT_LAUNCH} ${CMAKE_CURRENT_SOURCE_DIR}/bag_observed_run.sh
+          ${T}/observed-prey.yaml ${T}/observed-prey-odometry-bag.fleet.yaml
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(integration.bag_replay_observed_prey PROPERTIES
+  LABELS integration RUN_SERIAL $<NOT:$<BOOL:${MOCAM_IT_PARALLEL}>> TIMEOUT 300
+  ENVIRONMENT "MOCAM=$<TARGET_FILE:mocam>;MOCAM_ODOMETRY_BAG=$<TARGET_FILE:mocam_odometry_bag>;MOCAM_DOMAIN_ID=145")
