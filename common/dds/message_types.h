@@ -1,7 +1,8 @@
 #pragma once
 
 /// @file
-/// Which generated PubSubType serialises which message (used by Writer<Msg> and Reader<Msg>).
+/// Which generated PubSubType serialises which message, and in which partition its endpoints
+/// live (used by Writer<Msg> and Reader<Msg>).
 
 #include <fastdds/dds/topic/TypeSupport.hpp>
 #include <mutex>
@@ -10,41 +11,59 @@
 
 namespace mocam::dds {
 
+/// Where the endpoints of a message type live (Participant::publisher, subscriber).
+enum class EndpointScope {
+  /// mocam's own topics: in the partition of the participant's team, so that several teams
+  /// share a domain without hearing each other.
+  kTeam,
+  /// ROS 2 robots' topics (cmd_vel, poses): in the default (empty) partition, the only one
+  /// rmw_fastrtps uses; they are matched to a robot by topic name alone.
+  kRos2,
+};
+
 template <typename Msg>
 struct MessageTraits;  // specialised for every top-level message of idl/mocam.idl
 
 template <>
 struct MessageTraits<msg::Scenario> {
   using PubSubType = msg::ScenarioPubSubType;
+  static constexpr EndpointScope kScope = EndpointScope::kTeam;
 };
 template <>
 struct MessageTraits<msg::RobotState> {
   using PubSubType = msg::RobotStatePubSubType;
+  static constexpr EndpointScope kScope = EndpointScope::kTeam;
 };
 template <>
 struct MessageTraits<msg::RunControl> {
   using PubSubType = msg::RunControlPubSubType;
+  static constexpr EndpointScope kScope = EndpointScope::kTeam;
 };
 template <>
 struct MessageTraits<msg::ProcessStatus> {
   using PubSubType = msg::ProcessStatusPubSubType;
+  static constexpr EndpointScope kScope = EndpointScope::kTeam;
 };
 // ROS 2 robots: ROS 2's own messages (idl/mocam.idl).
 template <>
 struct MessageTraits<geometry_msgs::msg::Twist> {
   using PubSubType = geometry_msgs::msg::TwistPubSubType;
+  static constexpr EndpointScope kScope = EndpointScope::kRos2;
 };
 template <>
 struct MessageTraits<geometry_msgs::msg::PoseStamped> {
   using PubSubType = geometry_msgs::msg::PoseStampedPubSubType;
+  static constexpr EndpointScope kScope = EndpointScope::kRos2;
 };
 template <>
 struct MessageTraits<geometry_msgs::msg::TwistStamped> {
   using PubSubType = geometry_msgs::msg::TwistStampedPubSubType;
+  static constexpr EndpointScope kScope = EndpointScope::kRos2;
 };
 template <>
 struct MessageTraits<nav_msgs::msg::Odometry> {
   using PubSubType = nav_msgs::msg::OdometryPubSubType;
+  static constexpr EndpointScope kScope = EndpointScope::kRos2;
 };
 
 /// A generated PubSubType whose getKey may be called from several threads at once.

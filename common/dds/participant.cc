@@ -114,13 +114,24 @@ std::shared_ptr<Participant> Participant::Create(const ResolvedParticipantOption
   }
   std::memcpy(p->prefix_.data(), p->participant_->guid().guidPrefix.value, p->prefix_.size());
   p->senders_.Add(p->prefix_, options.name);
-  p->publisher_ = p->participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT, nullptr,
-                                                    fdds::StatusMask::none());
-  p->subscriber_ = p->participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT, nullptr,
-                                                      fdds::StatusMask::none());
-  if (p->publisher_ == nullptr || p->subscriber_ == nullptr) {
-    throw DdsConfigError("Fast DDS could not create the publisher/subscriber of '" + options.name +
-                         "'");
+  // One place for the partitions: every Writer and Reader takes its publisher or subscriber
+  // from here by the EndpointScope of its message type.
+  fdds::PublisherQos team_publisher_qos = fdds::PUBLISHER_QOS_DEFAULT;
+  team_publisher_qos.partition().push_back(options.team.c_str());
+  fdds::SubscriberQos team_subscriber_qos = fdds::SUBSCRIBER_QOS_DEFAULT;
+  team_subscriber_qos.partition().push_back(options.team.c_str());
+  p->team_publisher_ =
+      p->participant_->create_publisher(team_publisher_qos, nullptr, fdds::StatusMask::none());
+  p->team_subscriber_ =
+      p->participant_->create_subscriber(team_subscriber_qos, nullptr, fdds::StatusMask::none());
+  p->ros2_publisher_ = p->participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT, nullptr,
+                                                         fdds::StatusMask::none());
+  p->ros2_subscriber_ = p->participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT, nullptr,
+                                                           fdds::StatusMask::none());
+  if (p->team_publisher_ == nullptr || p->team_subscriber_ == nullptr ||
+      p->ros2_publisher_ == nullptr || p->ros2_subscriber_ == nullptr) {
+    throw DdsConfigError("Fast DDS could not create the publishers/subscribers of '" +
+                         options.name + "' (team '" + options.team + "')");
   }
   return p;
 }

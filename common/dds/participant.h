@@ -9,6 +9,11 @@
 /// builtin transports off, SIMPLE discovery); it refuses to create anything else. There is no
 /// other constructor: no mocam participant can be created unconfined by accident.
 ///
+/// Its endpoints are created by two publisher/subscriber pairs: the team pair, whose Partition
+/// QoS is the team (ResolvedParticipantOptions::team), for every mocam topic, and the ROS 2 pair,
+/// in the default (empty) partition, for the topics of ROS 2 robots (EndpointScope). Partitions
+/// only decide which endpoints match; participants of every team still discover each other.
+///
 /// A Participant also keeps the names of the remote participants it discovers (SenderRegistry),
 /// so that a reader can tell which process published a sample (SenderOf).
 ///
@@ -34,6 +39,7 @@
 #include <vector>
 
 #include "common/dds/guid.h"
+#include "common/dds/message_types.h"
 #include "common/dds/participant_options.h"
 #include "common/dds/participant_qos.h"
 #include "common/dds/sender_registry.h"
@@ -62,6 +68,8 @@ class Participant : public std::enable_shared_from_this<Participant> {
   const std::string& name() const { return options_.name; }
   int domain_id() const { return options_.domain_id; }
   Profile profile() const { return options_.profile; }
+  /// The team: the partition of its EndpointScope::kTeam endpoints.
+  const std::string& team() const { return options_.team; }
   /// Whether its state endpoints may use data-sharing (ResolvedParticipantOptions).
   bool data_sharing() const { return options_.data_sharing; }
   /// This participant's GUID prefix.
@@ -91,8 +99,14 @@ class Participant : public std::enable_shared_from_this<Participant> {
                                           const eprosima::fastdds::dds::TypeSupport& type);
 
   eprosima::fastdds::dds::DomainParticipant* get() const { return participant_; }
-  eprosima::fastdds::dds::Publisher* publisher() const { return publisher_; }
-  eprosima::fastdds::dds::Subscriber* subscriber() const { return subscriber_; }
+  /// The publisher (subscriber) of the endpoints of `scope`: in the team's partition or in the
+  /// default one.
+  eprosima::fastdds::dds::Publisher* publisher(EndpointScope scope) const {
+    return scope == EndpointScope::kTeam ? team_publisher_ : ros2_publisher_;
+  }
+  eprosima::fastdds::dds::Subscriber* subscriber(EndpointScope scope) const {
+    return scope == EndpointScope::kTeam ? team_subscriber_ : ros2_subscriber_;
+  }
 
  private:
   class Listener;
@@ -105,8 +119,10 @@ class Participant : public std::enable_shared_from_this<Participant> {
   DiscoveryCallback discovery_callback_;
   std::map<std::string, eprosima::fastdds::dds::Topic*> topics_;
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
-  eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
-  eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
+  eprosima::fastdds::dds::Publisher* team_publisher_ = nullptr;
+  eprosima::fastdds::dds::Subscriber* team_subscriber_ = nullptr;
+  eprosima::fastdds::dds::Publisher* ros2_publisher_ = nullptr;
+  eprosima::fastdds::dds::Subscriber* ros2_subscriber_ = nullptr;
   GuidPrefix prefix_{};
 };
 

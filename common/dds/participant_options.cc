@@ -307,6 +307,15 @@ ResolvedParticipantOptions ResolveParticipantOptions(const ParticipantOptions& o
         "MOCAM_DDS_INTERFACE (e.g. eth1); it is never chosen implicitly");
   }
 
+  std::optional<std::string> team_option;
+  if (!options.team.empty()) team_option = options.team;
+  if (auto s = FirstSet(team_option, "team", env, {"MOCAM_TEAM"})) {
+    if (const std::string problem = core::TeamNameProblem(s->value); !problem.empty()) {
+      throw DdsConfigError(s->origin + "=" + Quote(s->value) + ": " + problem);
+    }
+    r.team = s->value;
+  }
+
   if (options.name.empty()) {
     throw DdsConfigError("a mocam participant needs a name (e.g. mocam/agent/<robot_id>)");
   }

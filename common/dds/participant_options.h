@@ -29,6 +29,9 @@
 /// | MOCAM_DDS_DATA_SHARING  | `auto` or `off`: data-sharing delivery of the state  | off     |
 /// |                         | topics between endpoints of one host (qos.h); `auto` |         |
 /// |                         | is refused with MOCAM_DDS_DROP_PERCENT               |         |
+/// | MOCAM_TEAM              | the team: the DDS partition of the mocam topics      | mocam   |
+/// |                         | (core::TeamNameProblem; ROS 2 robot topics are in no |         |
+/// |                         | partition, participant.h)                            |         |
 ///
 /// A bad value is a DdsConfigError naming the variable (or option), the value and the rule.
 
@@ -39,6 +42,8 @@
 #include <string>
 #include <string_view>
 #include <vector>
+
+#include "common/core/team.h"
 
 namespace mocam::dds {
 
@@ -95,6 +100,9 @@ struct ParticipantOptions {
   /// true = Fast DDS AUTO, false = off. Unset: MOCAM_DDS_DATA_SHARING (`auto`, `off`), else
   /// kDefaultDataSharing.
   std::optional<bool> data_sharing;
+  /// The team: the DDS partition of every mocam endpoint of this participant (the ROS 2 robot
+  /// topics excepted). Empty: MOCAM_TEAM, else core::kDefaultTeam.
+  std::string team;
 };
 
 /// Data-sharing of the state topics when neither the option nor MOCAM_DDS_DATA_SHARING sets it
@@ -117,6 +125,8 @@ struct ResolvedParticipantOptions {
   std::optional<int> drop_percent;
   /// Whether state endpoints of this participant may use data-sharing (ParticipantOptions).
   bool data_sharing = kDefaultDataSharing;
+  /// The team, checked by core::TeamNameProblem.
+  std::string team = std::string(core::kDefaultTeam);
 };
 
 /// Largest message loss MOCAM_DDS_DROP_PERCENT accepts: at 100 % nothing would arrive, and

@@ -101,9 +101,9 @@ class Reader {
         listener_(this),
         callbacks_(std::move(callbacks)) {
     eprosima::fastdds::dds::Topic* t = participant_->GetTopic(topic_, MakeTypeSupport<Msg>());
-    reader_ = participant_->subscriber()->create_datareader(
-        t, LimitDataSharing(qos, participant_->data_sharing()), &listener_,
-        eprosima::fastdds::dds::StatusMask::all());
+    reader_ = participant_->subscriber(MessageTraits<Msg>::kScope)
+                  ->create_datareader(t, LimitDataSharing(qos, participant_->data_sharing()),
+                                      &listener_, eprosima::fastdds::dds::StatusMask::all());
     if (reader_ == nullptr) {
       throw DdsConfigError("could not create a reader on '" + topic_ + "' (inconsistent QoS?)");
     }
@@ -111,7 +111,7 @@ class Reader {
 
   ~Reader() {
     gate_.Close();
-    participant_->subscriber()->delete_datareader(reader_);
+    participant_->subscriber(MessageTraits<Msg>::kScope)->delete_datareader(reader_);
   }
   Reader(const Reader&) = delete;
   Reader& operator=(const Reader&) = delete;

@@ -50,9 +50,9 @@ class Writer {
         listener_(this),
         callbacks_(std::move(callbacks)) {
     eprosima::fastdds::dds::Topic* t = participant_->GetTopic(topic_, MakeTypeSupport<Msg>());
-    writer_ = participant_->publisher()->create_datawriter(
-        t, LimitDataSharing(qos, participant_->data_sharing()), &listener_,
-        eprosima::fastdds::dds::StatusMask::all());
+    writer_ = participant_->publisher(MessageTraits<Msg>::kScope)
+                  ->create_datawriter(t, LimitDataSharing(qos, participant_->data_sharing()),
+                                      &listener_, eprosima::fastdds::dds::StatusMask::all());
     if (writer_ == nullptr) {
       throw DdsConfigError("could not create a writer on '" + topic_ + "' (inconsistent QoS?)");
     }
@@ -61,7 +61,7 @@ class Writer {
 
   ~Writer() {
     gate_.Close();
-    participant_->publisher()->delete_datawriter(writer_);
+    participant_->publisher(MessageTraits<Msg>::kScope)->delete_datawriter(writer_);
   }
   Writer(const Writer&) = delete;
   Writer& operator=(const Writer&) = delete;

@@ -2,11 +2,20 @@
 
 #include <CLI/CLI.hpp>
 
+#include "common/core/team.h"
 #include "common/dds/participant_options.h"
 #include "common/dds/topics.h"
 #include "services/dds/signals_and_log.h"
 
 namespace mocam::services {
+namespace {
+
+CLI::Validator TeamNameValidator() {
+  return CLI::Validator([](std::string& team) { return core::TeamNameProblem(team); }, "TEAM",
+                        "team name");
+}
+
+}  // namespace
 
 void AddDdsOptions(CLI::App& app, DdsCliOptions* options) {
   app.add_option("--profile", options->profile,
@@ -20,6 +29,11 @@ void AddDdsOptions(CLI::App& app, DdsCliOptions* options) {
   app.add_option("--discovery-server", options->discovery_server,
                  "HOST:PORT[;HOST:PORT...] for the discovery-server profile "
                  "[env MOCAM_DISCOVERY_SERVER]");
+  app.add_option("--team", options->team,
+                 "team: the DDS partition of this process's mocam topics; only processes of one "
+                 "team hear each other (ROS 2 robot topics excepted) [env MOCAM_TEAM, else " +
+                     std::string(core::kDefaultTeam) + "; docs/DDS.md]")
+      ->check(TeamNameValidator());
 }
 
 bool CheckRobotIdOption(const std::string& id) {

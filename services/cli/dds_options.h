@@ -2,7 +2,7 @@
 
 /// @file
 /// The command-line options every DDS role shares (--profile, --domain, --interface,
-/// --discovery-server) and the check of a robot id given with --id. The options struct is
+/// --discovery-server, --team) and the check of a robot id given with --id. The options struct is
 /// plain data, so the DDS services take it without depending on CLI11.
 
 #include <optional>
@@ -14,14 +14,16 @@ class App;
 
 namespace mocam::services {
 
-/// --profile, --domain, --interface, --discovery-server (each falls back to the environment:
-/// MOCAM_DDS_PROFILE, MOCAM_DOMAIN_ID / ROS_DOMAIN_ID, MOCAM_DDS_INTERFACE,
-/// MOCAM_DISCOVERY_SERVER; docs/DDS.md).
+/// --profile, --domain, --interface, --discovery-server, --team (each falls back to the
+/// environment: MOCAM_DDS_PROFILE, MOCAM_DOMAIN_ID / ROS_DOMAIN_ID, MOCAM_DDS_INTERFACE,
+/// MOCAM_DISCOVERY_SERVER, MOCAM_TEAM; docs/DDS.md).
 struct DdsCliOptions {
   std::string profile;
   std::optional<int> domain;
   std::string interface;
   std::string discovery_server;
+  /// The team (DDS partition) of the process; empty: MOCAM_TEAM, else core::kDefaultTeam.
+  std::string team;
 };
 
 /// Adds the options above to `app`, filling `options`.

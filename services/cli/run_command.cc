@@ -13,12 +13,14 @@
 #include <filesystem>
 #include <memory>
 #include <optional>
+#include <random>
 #include <string>
 #include <system_error>
 #include <vector>
 
 #include "common/core/distributed_run.h"
 #include "common/core/scenario_loader.h"
+#include "common/core/team.h"
 #include "common/log/log.h"
 #include "common/runtime/fleet.h"
 #include "common/runtime/fleet_summary.h"
@@ -42,6 +44,7 @@ struct RunArgs {
   std::string out_dir;
   std::string mode = "lockstep";
   std::string profile;
+  std::string team;
   double rate_hz = 0.0;
   double time_scale = 0.0;
   int stale_timeout_ms = 0;
@@ -79,6 +82,27 @@ std::string SelfName() {
   std::error_code ec;
   const fs::path self = fs::read_symlink("/proc/self/exe", ec);
   return ec ? std::string("mocam") : self.string();
+}
+
+/// The run's team: --team, else MOCAM_TEAM (as every role reads it), else a private one for
+/// this run (core::PrivateTeamName), so that two runs on one domain never hear each other.
+/// `origin` says which, for the console.
+std::string ChooseTeam(const std::string& option, const core::Scenario& scenario,
+                       std::string* origin) {
+  if (!option.empty()) {
+    *origin = "--team";
+    return option;
+  }
+  if (const char* env = std::getenv("MOCAM_TEAM"); env != nullptr && *env != '\0') {
+    if (const std::string problem = core::TeamNameProblem(env); !problem.empty()) {
+      throw launcher::LaunchConfigError("MOCAM_TEAM='" + std::string(env) + "': " + problem);
+    }
+    *origin = "MOCAM_TEAM";
+    return env;
+  }
+  *origin = "private to this run";
+  std::random_device random;
+  return core::PrivateTeamName(scenario.name, static_cast<std::uint32_t>(random()));
 }
 
 std::chrono::milliseconds Milliseconds(double seconds) {
@@ -131,7 +155,10 @@ int RunRun(const RunArgs& a) {
   }
 
   launcher::DomainChoice domain;
+  std::string team_origin;
+  std::string team;
   try {
+    team = ChooseTeam(a.team, scenario, &team_origin);
     std::optional<int> option;
     if (a.domain_opt->count() > 0) option = a.domain;
     domain = launcher::ChooseDomain(
@@ -164,6 +191,7 @@ int RunRun(const RunArgs& a) {
   const std::string mode = run.mode == core::RunMode::kRealtime ? "realtime" : "lockstep";
   plan.mode = mode;
   plan.profile = a.profile;
+  plan.team = team;
   if (a.log_level_opt->count() > 0) plan.log_level = a.log_level;
   plan.rate_hz = run.control_rate_hz;
   plan.time_scale = run.time_scale;
@@ -201,13 +229,13 @@ int RunRun(const RunArgs& a) {
   settings.domain_id = domain.domain_id;
 
   launcher::LaunchConsole console;
-  console.Message(core::DescribeScenario(scenario) + "; " + mode + ", domain " +
-                      std::to_string(domain.domain_id) + " (" + domain.origin + "), profile " +
-                      (a.profile.empty() ? std::string("default") : a.profile) + "; " +
-                      std::to_string(settings.children.size()) + " processes, timeout " +
-                      launcher::FormatDouble(std::round(timeout_s)) + " s; output in " +
-                      plan.out_dir,
-                  launcher::Stream::kStdout);
+  console.Message(
+      core::DescribeScenario(scenario) + "; " + mode + ", domain " +
+          std::to_string(domain.domain_id) + " (" + domain.origin + "), team " + team + " (" +
+          team_origin + "), profile " + (a.profile.empty() ? std::string("default") : a.profile) +
+          "; " + std::to_string(settings.children.size()) + " processes, timeout " +
+          launcher::FormatDouble(std::round(timeout_s)) + " s; output in " + plan.out_dir,
+      launcher::Stream::kStdout);
   if (fleet) {
     std::string robots = std::to_string(plan.simulated_robot_ids.size()) + " simulated robot";
     robots += plan.simulated_robot_ids.size() == 1 ? "" : "s";
@@ -246,6 +274,13 @@ std::function<int()> SetupRun(CLI::App& app) {
                  "DDS profile of every process: local, lan or discovery-server (default: "
                  "MOCAM_DDS_PROFILE, else local)")
       ->check(CLI::IsMember({"local", "lan", "discovery-server"}));
+  app.add_option("--team", a->team,
+                 "Team of every process: the DDS partition of the run's topics, so that runs "
+                 "sharing a domain do not hear each other (ROS 2 robot topics excepted); default "
+                 "MOCAM_TEAM, else one private to this run, <scenario name>-<8 random hex "
+                 "digits>. Processes started by hand join with the same --team (docs/DDS.md)")
+      ->check(CLI::Validator([](std::string& t) { return core::TeamNameProblem(t); }, "TEAM",
+                             "team name"));
   a->rate_opt = app.add_option("--rate", a->rate_hz,
                                "Real-time control rate in Hz, > 0 "
                                "(forwarded to the coordinator)")
@@ -289,6 +324,8 @@ std::function<int()> SetupRun(CLI::App& app) {
       "and prefixes each line they print with [name]. Without --simulate-robots, the agents of\n"
       "ROS 2 robots wait for the real robots' poses, on the domain --domain, MOCAM_DOMAIN_ID,\n"
       "ROS_DOMAIN_ID or else 0 names. A ros2 or observed robot needs real time at time scale 1.\n"
+      "Every process is in the run's team (printed at the start); a process started by hand\n"
+      "joins the run with the same --domain and --team.\n"
       "Ctrl-C (SIGINT) or SIGTERM stops them all: SIGTERM, SIGKILL after --grace; a second\n"
       "signal kills at once.\n"
       "Exit status: the coordinator's (0 converged, 1 not, 2 bad input); 2 for a bad command\n"

@@ -17,6 +17,7 @@ std::shared_ptr<dds::Participant> MakeParticipant(const DdsCliOptions& options,
   p.domain_id = options.domain;
   p.interface = options.interface;
   p.discovery_server = options.discovery_server;
+  p.team = options.team;
   p.name = name;
   return dds::Participant::Create(p);
 }

@@ -81,6 +81,7 @@ std::vector<ChildSpec> BuildRunPlan(const RunPlanOptions& o,
     spec.argv.insert(spec.argv.end(), args.begin(), args.end());
     spec.argv.insert(spec.argv.end(), {"--domain", domain});
     if (!o.profile.empty()) spec.argv.insert(spec.argv.end(), {"--profile", o.profile});
+    if (!o.team.empty()) spec.argv.insert(spec.argv.end(), {"--team", o.team});
     if (o.log_level) spec.argv.insert(spec.argv.end(), {"--log-level", *o.log_level});
     spec.env.emplace_back("MOCAM_LOG_PREFIX", "0");
     return spec;
@@ -95,6 +96,7 @@ std::vector<ChildSpec> BuildRunPlan(const RunPlanOptions& o,
     spec.argv = {o.argv0, "robot", "--id", id, "--fleet", o.fleet_file};
     spec.env = {{"MOCAM_LOG_PREFIX", "0"}, {"MOCAM_DOMAIN_ID", domain}};
     if (!o.profile.empty()) spec.env.emplace_back("MOCAM_DDS_PROFILE", o.profile);
+    if (!o.team.empty()) spec.env.emplace_back("MOCAM_TEAM", o.team);
     plan.push_back(spec);
   }
   for (const std::string& id : robot_ids) {

@@ -65,6 +65,9 @@ struct RunPlanOptions {
   int domain_id = 0;
   std::string mode = "lockstep";  ///< lockstep | realtime
   std::string profile;            ///< empty: the children's default (MOCAM_DDS_PROFILE, local)
+  /// Every process's team (--team; docs/DDS.md, "Teams"); empty: the children's default
+  /// (MOCAM_TEAM, else "mocam"). `mocam run` always sets one.
+  std::string team;
   std::optional<double> rate_hz;
   std::optional<double> time_scale;
   std::optional<int> stale_timeout_ms;
@@ -82,16 +85,17 @@ struct RunPlanOptions {
 
 /// The recorder, one stand-in per simulated robot, one agent per robot id (in the order given)
 /// and the coordinator, last:
-///   mocam recorder --out DIR --domain N [--profile P] [--log-level L]
+///   mocam recorder --out DIR --domain N [--profile P] [--team T] [--log-level L]
 ///   mocam robot --id ROBOT --fleet FLEET
-///   mocam agent --id ROBOT [--fleet FLEET] --domain N [--profile P] [--log-level L]
+///   mocam agent --id ROBOT [--fleet FLEET] --domain N [--profile P] [--team T] [--log-level L]
 ///   mocam coordinator FILE --mode M [--fleet FLEET] --domain N [--rate HZ] [--time-scale X]
-///                     [--stale-timeout-ms MS] [--profile P] [--log-level L]
+///                     [--stale-timeout-ms MS] [--profile P] [--team T] [--log-level L]
 /// Each with MOCAM_LOG_PREFIX=0 in its environment: the launcher prefixes their lines with
 /// "[name] " itself, so they leave out their own "[role/id] " (common/log/log.h). A stand-in
-/// robot takes its domain (and profile) from the environment, MOCAM_DOMAIN_ID=N
-/// [MOCAM_DDS_PROFILE=P], which every DDS role reads: its command line is the one a user types
-/// next to a real robot's. Stand-ins start before the agents, whose first pose they provide.
+/// robot takes its domain (profile, team) from the environment, MOCAM_DOMAIN_ID=N
+/// [MOCAM_DDS_PROFILE=P] [MOCAM_TEAM=T], which every DDS role reads: its command line is the one a
+/// user types next to a real robot's. Stand-ins start before the agents, whose first pose they
+/// provide.
 std::vector<ChildSpec> BuildRunPlan(const RunPlanOptions& options,
                                     const std::vector<std::string>& robot_ids);
 

@@ -47,6 +47,31 @@ TEST_F(ParticipantOptionsTest, DefaultsAreTheConfinedLocalProfile) {
   EXPECT_EQ(r.domain_id, kDefaultDomainId);
   EXPECT_EQ(r.name, "mocam/coordinator");
   EXPECT_TRUE(r.profiles_dir.empty());
+  EXPECT_EQ(r.team, "mocam");
+}
+
+TEST_F(ParticipantOptionsTest, TeamFromOptionOrEnvironment) {
+  env_["MOCAM_TEAM"] = "lab-a";
+  EXPECT_EQ(RunResolve({}).team, "lab-a");
+  ParticipantOptions o;
+  o.team = "lab-b";
+  EXPECT_EQ(RunResolve(o).team, "lab-b");
+  // Set but empty, as setup scripts export it: unset.
+  env_["MOCAM_TEAM"] = "";
+  EXPECT_EQ(RunResolve({}).team, std::string(core::kDefaultTeam));
+}
+
+TEST_F(ParticipantOptionsTest, BadTeamNamesTheOriginValueAndRule) {
+  env_["MOCAM_TEAM"] = "lab*";
+  EXPECT_EQ(ErrorOf({}),
+            "MOCAM_TEAM='lab*': '*' (character 4) is a DDS partition wildcard or escape; it would "
+            "match other teams' partitions");
+  env_.clear();
+  ParticipantOptions o;
+  o.team = "two words";
+  EXPECT_EQ(ErrorOf(o),
+            "option team='two words': only printable ASCII characters other than space are "
+            "allowed, not byte 32 (character 4)");
 }
 
 TEST_F(ParticipantOptionsTest, NameIsRequired) {

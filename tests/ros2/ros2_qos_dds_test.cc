@@ -203,10 +203,16 @@ TEST_F(Ros2QosDdsTest, SimulatedRobotEndpointsAgainstStockRos2Endpoints) {
   }
 }
 
-// ROS 2 endpoints sit in no partition; a mocam publisher or subscriber in one would match none.
+// ROS 2 endpoints sit in no partition; a mocam publisher or subscriber in one would match none,
+// so the ROS 2 robot topics use the participant's partition-less pair whatever its team.
 TEST_F(Ros2QosDdsTest, PublisherAndSubscriberHaveNoPartition) {
-  EXPECT_TRUE(participant_->publisher()->get_qos().partition().empty());
-  EXPECT_TRUE(participant_->subscriber()->get_qos().partition().empty());
+  EXPECT_TRUE(participant_->publisher(dds::EndpointScope::kRos2)->get_qos().partition().empty());
+  EXPECT_TRUE(participant_->subscriber(dds::EndpointScope::kRos2)->get_qos().partition().empty());
+  EXPECT_EQ(dds::MessageTraits<geometry_msgs::msg::Twist>::kScope, dds::EndpointScope::kRos2);
+  EXPECT_EQ(dds::MessageTraits<geometry_msgs::msg::TwistStamped>::kScope,
+            dds::EndpointScope::kRos2);
+  EXPECT_EQ(dds::MessageTraits<geometry_msgs::msg::PoseStamped>::kScope, dds::EndpointScope::kRos2);
+  EXPECT_EQ(dds::MessageTraits<nav_msgs::msg::Odometry>::kScope, dds::EndpointScope::kRos2);
 }
 
 }  // namespace

@@ -917,6 +917,34 @@ TEST(RunPlanTest, LogLevelIsPassedToEveryProcessOnlyWhenSet) {
   }
 }
 
+TEST(RunPlanTest, TeamGoesToEveryProcessStandInsThroughTheEnvironment) {
+  RunPlanOptions o;
+  o.executable = "mocam";
+  o.scenario_file = "/s.yaml";
+  o.out_dir = "/o";
+  o.fleet_file = "/f.yaml";
+  o.simulated_robot_ids = {"hunter"};
+  for (const ChildSpec& spec : BuildRunPlan(o, {"prey", "hunter"})) {
+    EXPECT_EQ(std::count(spec.argv.begin(), spec.argv.end(), "--team"), 0) << spec.name;
+  }
+  o.team = "paper-1-0badcafe";
+  const std::vector<ChildSpec> plan = BuildRunPlan(o, {"prey", "hunter"});
+  ASSERT_EQ(plan.size(), 5U);
+  using Env = std::vector<std::pair<std::string, std::string>>;
+  EXPECT_EQ(plan[1].name, "robot hunter");
+  EXPECT_EQ(std::count(plan[1].argv.begin(), plan[1].argv.end(), "--team"), 0);
+  EXPECT_EQ(plan[1].env, (Env{{"MOCAM_LOG_PREFIX", "0"},
+                              {"MOCAM_DOMAIN_ID", "0"},
+                              {"MOCAM_TEAM", "paper-1-0badcafe"}}));
+  for (const ChildSpec& spec : plan) {
+    if (spec.name == plan[1].name) continue;
+    const auto team = std::find(spec.argv.begin(), spec.argv.end(), "--team");
+    ASSERT_NE(team, spec.argv.end()) << spec.name;
+    ASSERT_NE(team + 1, spec.argv.end()) << spec.name;
+    EXPECT_EQ(*(team + 1), "paper-1-0badcafe") << spec.name;
+  }
+}
+
 // ---------------------------------------------------------------------------------------------
 // The /dev/shm clean-up, on a temporary directory.
 
