@@ -218,3 +218,12 @@ set(MOCAM_IT_DOMAIN 198)
 mocam_integration_test(run_fleet_observed_prey_lawn_mower SCRIPT observed_run.sh
   ARGS ${T}/observed-prey.yaml ${T}/observed-prey-lawn-mower.fleet.yaml prey hunter
   ENV "PATH_CHECK=moved 3")
+
+# Teams (docs/DDS.md, "Teams"): four `mocam run` at once on one domain, two of one scenario and
+# two of others with the same robot ids, each in its private team; each equals its own `mocam
+# simulate` and no process rejects a sample as another run's. Eight lock-step agents: alone
+# (SERIAL). Domain 178, fixed (tests/dds own 150..179 but leave 177 and 178 unused).
+set(MOCAM_IT_DOMAIN 177)
+mocam_integration_test(teams_one_domain SCRIPT teams_one_domain.sh SERIAL
+  ARGS ${T}/paper-scenario-2-step-0.05.yaml ${T}/paper-scenario-1-step-0.05.yaml
+       ${T}/paper-scenario-2-unicycle-hunter-step-0.05.yaml)
