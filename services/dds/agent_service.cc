@@ -54,7 +54,8 @@ int RunAgent(const AgentOptions& options) {
                          /*status=*/false);
   status.Publish(msg::PROCESS_JOINED, "waiting for the scenario");
   Log("joined domain " + std::to_string(participant->domain_id()) + " (" +
-      std::string(dds::ToString(participant->profile())) + " profile); waiting for the scenario");
+      std::string(dds::ToString(participant->profile())) + " profile), team " +
+      participant->team() + "; waiting for the scenario");
 
   std::vector<InboxEvent> pending;
   std::optional<dds::ScenarioAndRun> run =

@@ -138,8 +138,8 @@ class Coordinator {
     scenario_writer_.Write(dds::ToMessage(run_.scenario, run_.run));
     status_.Publish(msg::PROCESS_RUNNING, "waiting for processes to be ready");
     Log("published scenario " + run_.scenario.name + " (run " + std::to_string(run_.run.run_id) +
-        ", " + dds::ToString(run_.run.mode) + "), waiting for " + std::to_string(roll_.expected()) +
-        " processes");
+        ", " + dds::ToString(run_.run.mode) + ") in team " + participant_->team() +
+        ", waiting for " + std::to_string(roll_.expected()) + " processes");
     int status = 1;  // the ready check failed: STOP sent, delivered below like DONE
     if (adopted_) {
       Log("adopted run " + std::to_string(run_.run.run_id) + " under way; watching it");

@@ -277,7 +277,8 @@ int RunRobot(const RobotOptions& options, const runtime::FleetRobot& robot,
   InstallStopSignals();
   auto participant = MakeParticipant(options.dds, "mocam/robot/" + options.robot_id);
   Log("joined domain " + std::to_string(participant->domain_id()) + " (" +
-      std::string(dds::ToString(participant->profile())) + " profile)");
+      std::string(dds::ToString(participant->profile())) + " profile), team " +
+      participant->team());
 
   Pose2 start;
   if (options.x) {

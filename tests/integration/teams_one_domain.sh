@@ -35,9 +35,10 @@ for i in 0 1 2 3; do
   teams[$team]=$i
   name=$(sed -nE 's/^name: *([^ ]+)$/\1/p' "$scenario")
   [[ $team == "$name-"* ]] || fail "run $i: team $team is not derived from scenario $name"
-  published=$(sed -nE "s/^\[coordinator\] published scenario ([^ ]+) \(run ([0-9]+),.*/\1 \2/p" "$log")
-  [[ $published == "$name "* ]] || fail "run $i: its coordinator published '$published', not $name"
-  run_id=${published#* }
+  published=$(sed -nE "s/^\[coordinator\] published scenario ([^ ]+) \(run ([0-9]+),.*\) in team ([^ ,]+),.*/\1 \3 \2/p" "$log")
+  [[ $published == "$name $team "* ]] ||
+    fail "run $i: its coordinator published '$published', not $name in team $team"
+  run_id=${published##* }
   [[ -z ${run_ids[$run_id]:-} ]] || fail "runs ${run_ids[$run_id]} and $i are one run $run_id"
   run_ids[$run_id]=$i
   # What crosstalk looks like: a coordinator adopting, agents rejoining, another run's run.
@@ -45,6 +46,8 @@ for i in 0 1 2 3; do
     fail "run $i: its processes joined another run"
   fi
   for id in $(robot_ids "$scenario"); do
+    grep -qE "^\[agent $id\] joined domain $MOCAM_DOMAIN_ID \(local profile\), team $team;" "$log" ||
+      fail "run $i: agent $id did not join team $team on domain $MOCAM_DOMAIN_ID"
     grep -qE "^\[agent $id\] scenario $name, run $run_id: " "$log" ||
       fail "run $i: agent $id did not take its own run $name/$run_id: $(grep "^\[agent $id\] scenario" "$log")"
     grep -qE "^\[agent $id\] admitted [0-9]+ peer samples" "$log" ||
