@@ -264,3 +264,12 @@ add_test(NAME integration.bag_replay_observed_prey
 set_tests_properties(integration.bag_replay_observed_prey PROPERTIES
   LABELS integration RUN_SERIAL $<NOT:$<BOOL:${MOCAM_IT_PARALLEL}>> TIMEOUT 300
   ENVIRONMENT "MOCAM=$<TARGET_FILE:mocam>;MOCAM_ODOMETRY_BAG=$<TARGET_FILE:mocam_odometry_bag>;MOCAM_DOMAIN_ID=145")
+
+# Teams (docs/DDS.md, "Teams"): four `mocam run` at once on one domain, two of one scenario and
+# two of others with the same robot ids, each in its private team; each equals its own `mocam
+# simulate` and no process rejects a sample as another run's. Eight lock-step agents: alone
+# (SERIAL). Domain 178, fixed (tests/dds own 150..179 but leave 177 and 178 unused).
+set(MOCAM_IT_DOMAIN 177)
+mocam_integration_test(teams_one_domain SCRIPT teams_one_domain.sh SERIAL
+  ARGS ${T}/paper-scenario-2-step-0.05.yaml ${T}/paper-scenario-1-step-0.05.yaml
+       ${T}/paper-scenario-2-unicycle-hunter-step-0.05.yaml)
