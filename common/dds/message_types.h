@@ -6,6 +6,7 @@
 
 #include <fastdds/dds/topic/TypeSupport.hpp>
 #include <mutex>
+#include <string_view>
 
 #include "idl/mocamPubSubTypes.h"
 
@@ -20,6 +21,13 @@ enum class EndpointScope {
   /// rmw_fastrtps uses; they are matched to a robot by topic name alone.
   kRos2,
 };
+
+/// The scope of a topic of registered type name `dds_type` whose message type mocam may not know
+/// (a bag's topic on replay): mocam's own types (`mocam::msg::…`) in the team's partition, every
+/// other type, as ROS 2's, in the default one.
+inline EndpointScope ScopeOfDdsType(std::string_view dds_type) {
+  return dds_type.rfind("mocam::msg::", 0) == 0 ? EndpointScope::kTeam : EndpointScope::kRos2;
+}
 
 template <typename Msg>
 struct MessageTraits;  // specialised for every top-level message of idl/mocam.idl

@@ -156,7 +156,8 @@ int RunReplay(const ReplayOptions& options) {
       const fdds::TypeSupport type(new RawType(*dds_type, max_size[topic.type]));
       fdds::Topic* t = p->GetTopic(dds_topic, type);
       fdds::DataWriter* w =
-          p->publisher()->create_datawriter(t, dds::LimitDataSharing(qos, p->data_sharing()));
+          p->publisher(dds::ScopeOfDdsType(*dds_type))
+              ->create_datawriter(t, dds::LimitDataSharing(qos, p->data_sharing()));
       if (w == nullptr) {
         LogError("could not create a writer on " + topic.name + " (" + *dds_type + ")");
         return 2;
