@@ -10,7 +10,7 @@
 // the point is to read what the database holds) or one .db3 file. A topic's type is decoded
 // with the definition the bag embeds (table message_definitions, encoding ros2msg); a bag
 // without one (schema < 4) needs --msg DIR, a folder of DIR/<pkg>/msg/<Type>.msg files (the
-// layout of tests/ros2/msg), whose dependencies are resolved in the same folders.
+// layout of ros2/upstream), whose dependencies are resolved in the same folders.
 //
 // Output on stdout, one JSON document:
 //   {

@@ -1,7 +1,7 @@
 # ros2.read_bag: a bag written by BagWriter (bag_sample_writer) decoded by the independent reader
 # tests/ros2/read_bag.js (@foxglove/rosbag2-web, @foxglove/rosmsg2-serialization) with the
 # definitions embedded in the bag, and for the one topic without (geometry_msgs/Twist) with the
-# .msg files of tests/ros2/msg; the decoded values must be those bag_sample_writer.cc wrote, with
+# .msg files of ros2/upstream; the decoded values must be those bag_sample_writer.cc wrote, with
 # no byte of a payload left over.
 #   cmake -DWRITER=<bag_sample_writer> -DSOURCE_DIR=<repo> -DWORK=<scratch dir>
 #         -P read_bag_check.cmake
@@ -28,7 +28,7 @@ string(JSON twist_error ERROR_VARIABLE error GET "${json}" messages 5 error)
 if(NOT twist_error STREQUAL "geometry_msgs/msg/Twist: no embedded definition and no .msg file (--msg)")
   message(FATAL_ERROR "read_bag.js without --msg: /twist error '${twist_error}' ${error}\n${json}")
 endif()
-execute_process(COMMAND node ${here}/read_bag.js ${WORK}/sample --msg ${here}/msg
+execute_process(COMMAND node ${here}/read_bag.js ${WORK}/sample --msg ${SOURCE_DIR}/ros2/upstream
                 RESULT_VARIABLE status OUTPUT_VARIABLE json ERROR_VARIABLE err)
 if(NOT status STREQUAL "0")
   message(FATAL_ERROR "read_bag.js failed (${status}):\n${err}\n${json}")
