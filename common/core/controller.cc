@@ -23,14 +23,15 @@ bool HasLimits(const Robot& robot) {
          (robot.kinematics == Kinematics::kUnicycle && robot.unicycle.max_turn_rate);
 }
 
-/// Positions of the robots in `robots` only; the others keep whatever they held.
+/// Positions of the robots in `robots` (ascending, so shadowees first: a shadower at infinity
+/// finds its shadowee's position, which its list holds) only; the others keep whatever they held.
 void PositionsOf(const Scenario& scenario, const StateLayout& layout,
                  const std::vector<int>& robots, const StateVector& x, std::vector<Vec2>* z) {
   for (int i : robots) {
     if (layout.is_shadower(i)) {
       const int j = i - layout.num_shadowees();
-      (*z)[Idx(i)] =
-          scenario.shadowers[Idx(j)].focal_point + x[layout.r(j)] * UnitVector(x[layout.theta(j)]);
+      const Shadower& s = scenario.shadowers[Idx(j)];
+      (*z)[Idx(i)] = ShadowerPosition(s, layout, j, x, (*z)[Idx(s.chases)]);
     } else {
       (*z)[Idx(i)] = Vec2(x[layout.p(i)], x[layout.p(i) + 1]);
     }
@@ -54,6 +55,23 @@ ControlInput RobotInput(const LyapunovFunction& L, int robot, const StateVector&
   if (layout.is_shadower(robot)) {
     const int j = robot - layout.num_shadowees();
     const Shadower& s = scenario.shadowers[Idx(j)];
+    if (layout.at_infinity(j)) {
+      const Vec2& d = *s.focal_direction;
+      // G: ∂L/∂s_j = (∂L/∂U_j) s_j − ∇_{q_j} L|_U · d_j = −∇_{q_j} L · d_j, the gradient in z
+      // holding U_j = ½|q_j − p_σ(j)|². w = −L_s d and ṡ = −u · d give w · u = L_s ṡ, and with
+      // δ_j1 = δ_j2 = δ_j the law ṡ_j = −(1/δ_j) ∂L/∂s_j of G.
+      const double L_s = -grad[Idx(robot)].dot(d);
+      out.w = -L_s * d;
+      out.u = -out.w.cwiseQuotient(s.gains.delta);
+      if (HasLimits(s)) {
+        // E at infinity: the true velocity is s a + t, a = (v · d) d the part along d that
+        // ṡ uses and t = ṗ_σ(j), the whole velocity of the scaled shadowee.
+        const VelocityLimits limits = LimitsOf(scenario, robot, HeadingOf(layout, robot, x));
+        out.scale = ShadowerScale(limits, out.u.dot(d) * d, u_chased);
+        if (out.scale < 1.0) out.u *= out.scale;
+      }
+      return out;
+    }
     const double theta = x[layout.theta(j)];
     const Vec2 e = UnitVector(theta);
     // (6): u01 = −(1/δ1) L_r cos θ, u02 = −(1/δ2) L_r sin θ, with L_r = ∇_q L · e(θ).
@@ -78,6 +96,11 @@ ControlInput RobotInput(const LyapunovFunction& L, int robot, const StateVector&
   const Vec2& p = z[Idx(k)];
   out.w = grad[Idx(k)];
   for (int j : L.Chasers(k)) {
+    if (layout.at_infinity(j)) {
+      // G: q_j = p_k − s_j d_j moves with p_k, so ∂L/∂p_k adds ∇_{q_j} L.
+      out.w += grad[Idx(layout.shadower_robot(j))];
+      continue;
+    }
     const double theta = x[layout.theta(j)];
     const Vec2 e_perp = UnitNormal(theta);
     // L_θ = ∂L/∂θ_j = r_j ∇_{q_j} L · e⊥(θ_j), and ρ = √(2S) = |p − f_j|.
@@ -94,6 +117,11 @@ ControlInput RobotInput(const LyapunovFunction& L, int robot, const StateVector&
     if (!HasLimits(scenario.shadowers[Idx(j)])) continue;
     const int chaser = layout.shadower_robot(j);
     const VelocityLimits limits = LimitsOf(scenario, chaser, HeadingOf(layout, chaser, x));
+    if (layout.at_infinity(j)) {
+      // E at infinity: a chaser at infinity moves with its shadowee, b_j = v.
+      out.scale = std::min(out.scale, ScaleWithin(limits, out.u, kTangentialShare));
+      continue;
+    }
     const double theta = x[layout.theta(j)];
     const Vec2 e_perp = UnitNormal(theta);
     const double rho = (p - scenario.shadowers[Idx(j)].focal_point).norm();

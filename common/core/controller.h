@@ -7,6 +7,11 @@
 ///   shadowee k:  u_k = −(1/δ_k) [ ∇_{p_k} L + Σ_{j: σ(j)=k} L_θj e⊥(θ_j) / |p_k − f_j| ],
 ///                L_θj = ∂L/∂θ_j = r_j ∇_{q_j} L · e⊥(θ_j)
 ///
+/// and for a shadower j at infinity (docs/MATH.md G), q_j = p_σ(j) − s_j d_j:
+///
+///   shadower j:  u_j = −(1/δ_j) w_j,  w_j = −L_s d_j,   L_s = ∂L/∂s_j = −∇_{q_j} L · d_j
+///   its shadowee's bracket adds ∇_{q_j} L (q_j moves with p_σ(j))
+///
 /// where 1/δ acts per component (δ1, δ2 of the shadower; δ3, δ4 of the shadowee). With one
 /// shadower and one shadowee these are exactly u01, u02 and u11, u12 of (6). Along the
 /// kinematics (1) they give L̇ = −Σ δ |u|² ≤ 0.
@@ -30,7 +35,9 @@ namespace mocam::core {
 /// that L̇ = Σ w · u = −Σ s δ |v|².
 struct ControlInput {
   Vec2 u{0, 0};  ///< m/s, world frame, after the speed limits
-  Vec2 w{0, 0};  ///< the bracket of (6): L_r e(θ) for a shadower, ∇_p L + Σ L_θ e⊥/ρ for a shadowee
+  /// The bracket of (6): L_r e(θ) for a shadower (−L_s d at infinity), ∇_p L + Σ L_θ e⊥/ρ
+  /// (+ Σ ∇_{q_j} L of the chasers at infinity) for a shadowee.
+  Vec2 w{0, 0};
   double scale = 1.0;  ///< s: 1 where no limit binds
 };
 
@@ -43,8 +50,8 @@ Vec2 ApplySpeedLimit(const Vec2& u, const std::optional<double>& max_speed);
 /// positions z. A shadowee's scale reads its chasers' r_j, θ_j, headings and limits.
 /// `u_chased` is read for a shadower only: the scaled input u_σ(j) of its shadowee (lock-step:
 /// as the shadower evaluates it itself; real time: the shadowee's published velocity), which
-/// sets its tangential velocity (r_j / ρ_j)(u_σ · e⊥(θ_j)) e⊥(θ_j); zero leaves the radial
-/// part alone to its limits.
+/// sets its tangential velocity (r_j / ρ_j)(u_σ · e⊥(θ_j)) e⊥(θ_j), or at infinity the whole
+/// u_σ; zero leaves the radial part alone to its limits.
 ControlInput RobotInput(const LyapunovFunction& L, int robot, const StateVector& x,
                         const std::vector<Vec2>& z, const std::vector<Vec2>& grad,
                         const Vec2& u_chased = Vec2::Zero());

@@ -13,11 +13,16 @@ Vec2 ShadowerRates(const Shadower& s, double theta, const Vec2& u_own, const Vec
   return {r_dot, theta_dot};
 }
 
+double DistanceRate(const Shadower& s, const Vec2& u_own) {
+  // G: ṡ_j = −u_j · d_j; with u_j = −(1/δ) w_j, w_j = −L_s d_j, this is ṡ_j = −(1/δ_j) L_s.
+  return -u_own.dot(*s.focal_direction);
+}
+
 void StateDerivative(const Scenario& scenario, const StateVector& x, const std::vector<Vec2>& u,
                      StateVector* dxdt) {
-  // The indices of (p, r, θ) do not depend on the headings: the holonomic layout, free to build
-  // at every evaluation, serves them; x holds headings only if there are unicycles.
-  const StateLayout layout(scenario.num_shadowees(), scenario.num_shadowers());
+  // The indices of (p, r, θ, s) do not depend on the headings: the layout without them serves;
+  // x holds headings only if there are unicycles.
+  const StateLayout layout = StateLayout::WithoutHeadings(scenario);
   dxdt->resize(x.size());
   for (int k = 0; k < layout.num_shadowees(); ++k) {
     // (1): ẋ = u11, ẏ = u12.
@@ -26,6 +31,10 @@ void StateDerivative(const Scenario& scenario, const StateVector& x, const std::
   }
   for (int j = 0; j < layout.num_shadowers(); ++j) {
     const Shadower& s = scenario.shadowers[Idx(j)];
+    if (layout.at_infinity(j)) {
+      (*dxdt)[layout.s(j)] = DistanceRate(s, u[Idx(layout.shadower_robot(j))]);
+      continue;
+    }
     const Vec2 p(x[layout.p(s.chases)], x[layout.p(s.chases) + 1]);
     const Vec2 rates =
         ShadowerRates(s, x[layout.theta(j)], u[Idx(layout.shadower_robot(j))], p, u[Idx(s.chases)]);
@@ -37,7 +46,12 @@ void StateDerivative(const Scenario& scenario, const StateVector& x, const std::
   for (int i = 0; i < full.num_robots(); ++i) {
     if (!full.is_unicycle(i)) continue;
     Vec2 z_dot = u[Idx(i)];
-    if (full.is_shadower(i)) {
+    if (full.is_shadower(i) && full.at_infinity(i - full.num_shadowees())) {
+      const Shadower& s = scenario.shadowers[Idx(i - full.num_shadowees())];
+      const Vec2 p_dot((*dxdt)[full.p(s.chases)], (*dxdt)[full.p(s.chases) + 1]);
+      // G: q̇ = ṗ_σ − ṡ d.
+      z_dot = p_dot - (*dxdt)[full.s(i - full.num_shadowees())] * *s.focal_direction;
+    } else if (full.is_shadower(i)) {
       // q̇ = ṙ e(θ) + r θ̇ e⊥(θ): the control point's true velocity, not the input.
       const int j = i - full.num_shadowees();
       const double theta = x[full.theta(j)];
@@ -55,12 +69,19 @@ double HeadingRate(const Vec2& z_dot, double heading, double look_ahead) {
 
 void RobotVelocities(const Scenario& scenario, const StateVector& x, const StateVector& dxdt,
                      std::vector<Vec2>* v) {
-  const StateLayout layout(scenario.num_shadowees(), scenario.num_shadowers());  // (p, r, θ)
+  const StateLayout layout = StateLayout::WithoutHeadings(scenario);  // (p, r, θ, s)
   v->resize(Idx(layout.num_robots()));
   for (int k = 0; k < layout.num_shadowees(); ++k) {
     (*v)[Idx(k)] = Vec2(dxdt[layout.p(k)], dxdt[layout.p(k) + 1]);
   }
   for (int j = 0; j < layout.num_shadowers(); ++j) {
+    if (layout.at_infinity(j)) {
+      const Shadower& s = scenario.shadowers[Idx(j)];
+      // q = p_σ − s d  ⇒  q̇ = ṗ_σ − ṡ d  (docs/MATH.md G).
+      (*v)[Idx(layout.shadower_robot(j))] =
+          (*v)[Idx(s.chases)] - dxdt[layout.s(j)] * *s.focal_direction;
+      continue;
+    }
     const double theta = x[layout.theta(j)];
     // q = f + r e(θ)  ⇒  q̇ = ṙ e(θ) + r θ̇ e⊥(θ).
     (*v)[Idx(layout.shadower_robot(j))] =

@@ -39,7 +39,10 @@ LyapunovFunction::LyapunovFunction(const Scenario& scenario)
   }
 
   for (int i = 0; i < M + N; ++i) all_terms_.own.push_back(i);
-  for (int j = 0; j < N; ++j) all_terms_.singular.push_back(j);
+  // G: a shadower at infinity has no focal point to keep its shadowee off, so no γ term.
+  for (int j = 0; j < N; ++j) {
+    if (!scenario.shadowers[Idx(j)].at_infinity()) all_terms_.singular.push_back(j);
+  }
   for (int p = 0; p < static_cast<int>(pairs_.size()); ++p) all_terms_.pairs.push_back(p);
 
   // Shares (docs/MATH.md C). A shadower's input needs ∇_{q_j} L: its own terms and its pairs. A
@@ -60,7 +63,7 @@ LyapunovFunction::LyapunovFunction(const Scenario& scenario)
       share.own.push_back(s);
       reads.insert(s);
       if (robots_[Idx(s)].owner >= 0) reads.insert(robots_[Idx(s)].owner);
-      if (s >= M) {
+      if (s >= M && !scenario.shadowers[Idx(s - M)].at_infinity()) {
         share.singular.push_back(s - M);
         reads.insert(robots_[Idx(s)].owner);
       }

@@ -17,8 +17,12 @@
 /// with its own shadowee and two shadowers of the same shadowee; none exist when η = 0.
 /// L is defined on D = {S_j > 0, W_Al > 0, D_AB > 0}; outside D this class returns +∞.
 ///
-/// L depends on the state x = (p, r, θ) only through the positions z, so ∂L/∂r_j and ∂L/∂θ_j
-/// follow from ∇_{q_j} L by the chain rule (controller.h).
+/// A shadower j at infinity (docs/MATH.md G) has no γ term, and its attraction U_j = ½ s_j² is
+/// G_j = ½|q_j − p_σ(j)|² since q_j − p_σ(j) = −s_j d_j with |d_j| = 1: the same function of the
+/// positions, so this class treats both kinds of shadower alike otherwise.
+///
+/// L depends on the state x = (p, r, θ, s) only through the positions z, so ∂L/∂r_j, ∂L/∂θ_j and
+/// ∂L/∂s_j follow from ∇_{q_j} L by the chain rule (controller.h).
 
 #include <limits>
 #include <vector>
@@ -40,7 +44,7 @@ class LyapunovFunction {
   struct Terms {
     std::vector<double> attraction;   ///< α_A G_A, per robot
     std::vector<double> obstacle;     ///< β_A G_A / W_Al at [A * num_obstacles + l]
-    std::vector<double> singularity;  ///< γ_j V_σ(j) / S_j, per shadower
+    std::vector<double> singularity;  ///< γ_j V_σ(j) / S_j, per shadower (0 at infinity)
     std::vector<double> pair;         ///< η (G_A + G_B) / D_AB, per entry of pairs()
   };
 

@@ -23,6 +23,12 @@ double CclDeviation(const Vec2& f, const Vec2& p, const Vec2& q) {
   return std::abs(line.x() * fq.y() - line.y() * fq.x()) / length;
 }
 
+double DirectionDeviation(const Vec2& d, const Vec2& p, const Vec2& q) {
+  // |cross(d, q − p)| with |d| = 1: distance of q from the line through p with direction d.
+  const Vec2 pq = q - p;
+  return std::abs(d.x() * pq.y() - d.y() * pq.x());
+}
+
 InstantMeasures Measure(const LyapunovFunction& L, const std::vector<Vec2>& z) {
   const Scenario& s = L.scenario();
   const int M = s.num_shadowees();
@@ -42,7 +48,8 @@ InstantMeasures Measure(const LyapunovFunction& L, const std::vector<Vec2>& z) {
     const Shadower& sh = s.shadowers[Idx(j)];
     const Vec2& q = z[Idx(M + j)];
     const Vec2& p = z[Idx(sh.chases)];
-    m.ccl_deviation[Idx(j)] = CclDeviation(sh.focal_point, p, q);
+    m.ccl_deviation[Idx(j)] = sh.at_infinity() ? DirectionDeviation(*sh.focal_direction, p, q)
+                                               : CclDeviation(sh.focal_point, p, q);
     m.capture_distance[Idx(j)] = (q - p).norm();
     m.all_captured = m.all_captured && m.capture_distance[Idx(j)] <= s.capture_radius;
   }
@@ -176,6 +183,14 @@ CommandedPeakMonitor::CommandedPeakMonitor(const Scenario& scenario)
   for (int i = 0; i < scenario.num_robots(); ++i) {
     if (layout_.is_unicycle(i)) look_ahead_[Idx(i)] = BodyOf(scenario, i).unicycle->look_ahead;
   }
+  if (!layout_.any_at_infinity()) return;
+  chases_.resize(scenario.shadowers.size());
+  direction_.assign(scenario.shadowers.size(), Vec2::Zero());
+  for (std::size_t j = 0; j < scenario.shadowers.size(); ++j) {
+    const Shadower& s = scenario.shadowers[j];
+    chases_[j] = s.chases;
+    if (s.at_infinity()) direction_[j] = *s.focal_direction;
+  }
 }
 
 void CommandedPeakMonitor::Add(int robot, const Vec2& z_dot, double heading) {
@@ -206,9 +221,13 @@ void CommandedPeakMonitor::AddClosedLoop(const StateVector& x, const StateVector
       speed_sq_[Idx(k)] = std::max(speed_sq_[Idx(k)], vx * vx + vy * vy);
     }
     for (int j = 0; j < layout_.num_shadowers(); ++j) {
-      const double r_dot = dxdt[layout_.r(j)];
-      const double tangential = x[layout_.r(j)] * dxdt[layout_.theta(j)];  // r θ̇
       double& speed_sq = speed_sq_[Idx(layout_.shadower_robot(j))];
+      if (layout_.at_infinity(j)) {
+        speed_sq = std::max(speed_sq, InfinityVelocity(j, dxdt).squaredNorm());
+        continue;
+      }
+      const double r_dot = dxdt[layout_.r(j)];
+      const double tangential = x[layout_.r(j)] * dxdt[layout_.theta(j)];      // r θ̇
       speed_sq = std::max(speed_sq, r_dot * r_dot + tangential * tangential);  // e ⟂ e⊥
     }
     return;
@@ -223,6 +242,15 @@ void CommandedPeakMonitor::AddClosedLoop(const StateVector& x, const StateVector
   }
   for (int j = 0; j < layout_.num_shadowers(); ++j) {
     const int i = layout_.shadower_robot(j);
+    if (layout_.at_infinity(j)) {
+      const Vec2 q_dot = InfinityVelocity(j, dxdt);
+      if (layout_.is_unicycle(i)) {
+        Add(i, q_dot, x[layout_.heading(i)]);
+      } else {
+        speed_sq_[Idx(i)] = std::max(speed_sq_[Idx(i)], q_dot.squaredNorm());
+      }
+      continue;
+    }
     const double r_dot = dxdt[layout_.r(j)];
     const double tangential = x[layout_.r(j)] * dxdt[layout_.theta(j)];  // r θ̇
     if (layout_.is_unicycle(i)) {
@@ -233,6 +261,12 @@ void CommandedPeakMonitor::AddClosedLoop(const StateVector& x, const StateVector
       speed_sq_[Idx(i)] = std::max(speed_sq_[Idx(i)], r_dot * r_dot + tangential * tangential);
     }
   }
+}
+
+Vec2 CommandedPeakMonitor::InfinityVelocity(int j, const StateVector& dxdt) const {
+  const int k = chases_[Idx(j)];
+  // G: q̇_j = ṗ_σ(j) − ṡ_j d_j.
+  return Vec2(dxdt[layout_.p(k)], dxdt[layout_.p(k) + 1]) - dxdt[layout_.s(j)] * direction_[Idx(j)];
 }
 
 std::vector<CommandedPeak> CommandedPeakMonitor::peaks() const {

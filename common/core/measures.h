@@ -20,9 +20,15 @@ namespace mocam::core {
 /// returned.
 double CclDeviation(const Vec2& f, const Vec2& p, const Vec2& q);
 
+/// Distance of q from the line through p with the unit direction d: the camouflage measure of a
+/// shadower at infinity (docs/MATH.md G) at q chasing a shadowee at p, 0 while the direction from
+/// q to p is ±d.
+double DirectionDeviation(const Vec2& d, const Vec2& p, const Vec2& q);
+
 /// The instantaneous measures of one state.
 struct InstantMeasures {
-  std::vector<double> ccl_deviation;     ///< per shadower, m
+  /// Per shadower, m: CclDeviation, or DirectionDeviation at infinity.
+  std::vector<double> ccl_deviation;
   std::vector<double> capture_distance;  ///< per shadower: |q_j − p_σ(j)|, m
   std::vector<double> target_distance;   ///< per shadowee: |p_k − τ_k|, m
   std::vector<double>
@@ -71,6 +77,12 @@ class CommandedPeakMonitor {
   std::vector<double> look_ahead_;  ///< ℓ per robot; 0 for a holonomic robot
   std::vector<double> speed_sq_;    ///< holonomic: max |ż|²; unicycle: max v²
   std::vector<double> turn_rate_;   ///< unicycle: max |ω|
+  /// Per shadower, filled only if one is at infinity: σ(j) and d_j (zero for a focal point).
+  std::vector<int> chases_;
+  std::vector<Vec2> direction_;
+
+  /// q̇_j = ṗ_σ(j) − ṡ_j d_j of shadower j at infinity.
+  Vec2 InfinityVelocity(int j, const StateVector& dxdt) const;
 };
 
 /// Where a run got stuck (docs/MATH.md I).

@@ -5,7 +5,9 @@
 ///
 /// Notation follows the paper and docs/MATH.md. A *shadowee* k sits at p_k and is attracted to
 /// the centre τ_k of its target disk; a *shadower* j lives on the ray from its focal point f_j,
-/// q_j = f_j + r_j e(θ_j), and is attracted to its assigned shadowee σ(j). This header holds data
+/// q_j = f_j + r_j e(θ_j), and is attracted to its assigned shadowee σ(j); a shadower *at
+/// infinity* (docs/MATH.md G) lives on the line through σ(j) with a fixed direction d_j,
+/// q_j = p_σ(j) − s_j d_j. This header holds data
 /// only; `scenario_loader.h` builds and validates it from YAML, `lyapunov.h` evaluates (5).
 
 #include <Eigen/Core>
@@ -28,7 +30,8 @@ struct Gains {
   double alpha = 1.0;
   /// β ≥ 0: weight of every obstacle term β G / W of this robot (β_il of (5), one value for all l).
   double beta = 1.0;
-  /// γ > 0: weight of the singularity term γ V_σ(j) / S_j; read for shadowers only.
+  /// γ > 0: weight of the singularity term γ V_σ(j) / S_j; read for shadowers with a focal point
+  /// only.
   double gamma = 0.1;
   /// δ > 0 per velocity component (x, y): the convergence parameters of (6)
   /// (δ1, δ2 for the shadower, δ3, δ4 for the shadowee).
@@ -72,20 +75,29 @@ struct Shadowee {
   bool observed = false;
 };
 
-/// A predator robot constrained to the ray from its focal point (its camouflage constraint line).
+/// A predator robot constrained to the ray from its focal point (its camouflage constraint line),
+/// or, with a focal direction, to the line through its shadowee with that fixed direction (the
+/// focal point at infinity of docs/MATH.md G).
 struct Shadower {
   std::string id;
-  Vec2 focal_point{0.0, 0.0};  ///< f_j = (a, b), m, world frame
+  Vec2 focal_point{0.0, 0.0};  ///< f_j = (a, b), m, world frame; unread at infinity
   int chases = -1;             ///< σ(j): index into Scenario::shadowees
-  double initial_r = 0.0;      ///< r_j(0) > 0, m
+  double initial_r = 0.0;      ///< r_j(0) > 0, m; unread at infinity
   double initial_theta = 0.0;  ///< θ_j(0), rad; equals the bearing of σ(j) from f_j (on the CCL)
+  /// d_j, a unit vector (world frame) from the shadower towards its shadowee: present for a
+  /// shadower at infinity (docs/MATH.md G), whose state is s_j alone and which has no γ term.
+  std::optional<Vec2> focal_direction;
+  double initial_distance = 0.0;  ///< s_j(0) > 0, m, at infinity: q_j(0) = p_σ(j)(0) − s_j(0) d_j
   Gains gains;
   double safety_radius = 0.0;  ///< d ≥ 0, m (≥ look_ahead if unicycle)
   /// Limit of the robot's true speed, m/s: |q̇_j| = |ṙ_j e + r_j θ̇_j e⊥|, tangential part
-  /// included, for a holonomic robot; the forward speed |v| for a unicycle (docs/MATH.md E, F).
+  /// included (at infinity |q̇_j| = |ṗ_σ(j) − ṡ_j d_j|), for a holonomic robot; the forward speed
+  /// |v| for a unicycle (docs/MATH.md E, F).
   std::optional<double> max_speed;
   Kinematics kinematics = Kinematics::kHolonomic;
   UnicycleBody unicycle;  ///< read when kinematics is kUnicycle
+
+  bool at_infinity() const { return focal_direction.has_value(); }
 };
 
 /// A fixed disk obstacle FO_l.

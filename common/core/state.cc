@@ -43,7 +43,12 @@ std::vector<double> DefaultHeadings(const Scenario& scenario, const StateVector&
     const RobotBody body = BodyOf(scenario, i);
     if (body.kinematics != Kinematics::kUnicycle || body.unicycle->heading) continue;
     Vec2 z_dot = v[Idx(i)];
-    if (layout.is_shadower(i)) {
+    if (layout.is_shadower(i) && layout.at_infinity(i - layout.num_shadowees())) {
+      // G: q̇ = ṗ_σ − ṡ d with ṡ = −v_j · d.
+      const Shadower& s = scenario.shadowers[Idx(i - layout.num_shadowees())];
+      const Vec2& d = *s.focal_direction;
+      z_dot = v[Idx(s.chases)] + v[Idx(i)].dot(d) * d;
+    } else if (layout.is_shadower(i)) {
       // q̇ = ṙ e + r θ̇ e⊥ with ṙ = v_j · e and θ̇ = v_σ · e⊥ / ρ (1).
       const int j = i - layout.num_shadowees();
       const Shadower& s = scenario.shadowers[Idx(j)];
@@ -70,6 +75,10 @@ StateVector PositionState(const Scenario& scenario) {
   }
   for (int j = 0; j < layout.num_shadowers(); ++j) {
     const Shadower& s = scenario.shadowers[Idx(j)];
+    if (layout.at_infinity(j)) {
+      x[layout.s(j)] = s.initial_distance;
+      continue;
+    }
     x[layout.r(j)] = s.initial_r;
     x[layout.theta(j)] = s.initial_theta;
   }
@@ -78,8 +87,25 @@ StateVector PositionState(const Scenario& scenario) {
 
 }  // namespace
 
-StateLayout::StateLayout(const Scenario& scenario)
-    : StateLayout(scenario.num_shadowees(), scenario.num_shadowers()) {
+StateLayout StateLayout::WithoutHeadings(const Scenario& scenario) {
+  StateLayout layout(scenario.num_shadowees(), scenario.num_shadowers());
+  bool any = false;
+  for (const Shadower& s : scenario.shadowers) any = any || s.at_infinity();
+  if (!any) return layout;
+  layout.shadower_at_.resize(Idx(layout.num_shadowers_));
+  layout.at_infinity_.resize(Idx(layout.num_shadowers_));
+  std::size_t next = 2 * Idx(layout.num_shadowees_);
+  for (int j = 0; j < layout.num_shadowers_; ++j) {
+    const bool at_infinity = scenario.shadowers[Idx(j)].at_infinity();
+    layout.shadower_at_[Idx(j)] = next;
+    layout.at_infinity_[Idx(j)] = at_infinity ? 1 : 0;
+    next += at_infinity ? 1 : 2;  // s_j, or (r_j, θ_j)
+  }
+  layout.base_size_ = next;
+  return layout;
+}
+
+StateLayout::StateLayout(const Scenario& scenario) : StateLayout(WithoutHeadings(scenario)) {
   // Built at every evaluation of the closed loop: read the kinematics directly, not BodyOf.
   const auto add = [this](int robot, Kinematics kinematics) {
     if (kinematics != Kinematics::kUnicycle) return;
@@ -125,18 +151,23 @@ StateVector InitialState(const Scenario& scenario) {
   return x;
 }
 
+Vec2 ShadowerPosition(const Shadower& s, const StateLayout& layout, int j, const StateVector& x,
+                      const Vec2& p_chased) {
+  // G: q_j = p_σ(j) − s_j d_j.
+  if (layout.at_infinity(j)) return p_chased - x[layout.s(j)] * *s.focal_direction;
+  // q_j = f_j + r_j e(θ_j)  (Section II of the paper)
+  return s.focal_point + x[layout.r(j)] * UnitVector(x[layout.theta(j)]);
+}
+
 void RobotPositions(const Scenario& scenario, const StateVector& x, std::vector<Vec2>* z) {
-  // The indices of (p, r, θ) do not depend on the headings: the holonomic layout is free to build.
-  const StateLayout layout(scenario.num_shadowees(), scenario.num_shadowers());
-  z->resize(static_cast<std::size_t>(layout.num_robots()));
+  const StateLayout layout = StateLayout::WithoutHeadings(scenario);
+  z->resize(Idx(layout.num_robots()));
   for (int k = 0; k < layout.num_shadowees(); ++k) {
-    (*z)[static_cast<std::size_t>(k)] = Vec2(x[layout.p(k)], x[layout.p(k) + 1]);
+    (*z)[Idx(k)] = Vec2(x[layout.p(k)], x[layout.p(k) + 1]);
   }
   for (int j = 0; j < layout.num_shadowers(); ++j) {
-    const Vec2& f = scenario.shadowers[static_cast<std::size_t>(j)].focal_point;
-    // q_j = f_j + r_j e(θ_j)  (Section II of the paper)
-    (*z)[static_cast<std::size_t>(layout.shadower_robot(j))] =
-        f + x[layout.r(j)] * UnitVector(x[layout.theta(j)]);
+    const Shadower& s = scenario.shadowers[Idx(j)];
+    (*z)[Idx(layout.shadower_robot(j))] = ShadowerPosition(s, layout, j, x, (*z)[Idx(s.chases)]);
   }
 }
 

@@ -10,10 +10,10 @@
 ///
 /// "Inside D with margin m" is measured in metres, independently of the core: every robot's
 /// distance to every obstacle edge minus its safety radius, every shadowee's distance to the focal
-/// point of each of its chasers, and every avoiding pair's distance minus the two safety radii
-/// (docs/MATH.md B: every pair but a shadower with its own shadowee and two shadowers of one
-/// shadowee, none when η = 0) is at least m. This keeps the 1/W, 1/S and 1/D terms of L away from
-/// their poles, so that finite differences of L are well conditioned.
+/// point of each of its chasers that has one, and every avoiding pair's distance minus the two
+/// safety radii (docs/MATH.md B: every pair but a shadower with its own shadowee and two shadowers
+/// of one shadowee, none when η = 0) is at least m. This keeps the 1/W, 1/S and 1/D terms of L away
+/// from their poles, so that finite differences of L are well conditioned.
 
 #include <algorithm>
 #include <cmath>
@@ -74,6 +74,9 @@ struct RandomScenarioOptions {
   double zero_beta_probability = 0.2;
   std::optional<double> eta;  ///< η; absent: uniform in [0.05, 1]
   double margin = 0.5;        ///< m, of the initial state and of the equilibrium inside D
+  /// Probability of a shadower at infinity (docs/MATH.md G), drawn only when > 0 so that the
+  /// scenarios of a seed without it are unchanged.
+  double at_infinity_probability = 0.0;
 };
 
 /// The largest safety radius RandomScenario draws, m.
@@ -95,7 +98,9 @@ inline double WorkspaceHalfWidth(const core::Scenario& s) {
     grow(e.initial_position);
     grow(e.target);
   }
-  for (const core::Shadower& r : s.shadowers) grow(r.focal_point);
+  for (const core::Shadower& r : s.shadowers) {
+    if (!r.at_infinity()) grow(r.focal_point);
+  }
   for (const core::Obstacle& o : s.obstacles) grow(o.center);
   return h + 5.0;
 }
@@ -138,7 +143,7 @@ inline double RobotMargin(const core::Scenario& s, const std::vector<core::Vec2>
   }
   if (i < M) {
     for (const core::Shadower& r : s.shadowers) {
-      if (r.chases == i) m = std::min(m, (zi - r.focal_point).norm());
+      if (r.chases == i && !r.at_infinity()) m = std::min(m, (zi - r.focal_point).norm());
     }
   }
   return m;
@@ -168,7 +173,7 @@ inline double Bearing(const core::Vec2& f, const core::Vec2& p) {
 }
 
 /// The equilibrium x_e: every shadowee on its target centre, every shadower on its shadowee's
-/// target, r_j = |τ_σ(j) − f_j| and θ_j its bearing (paper Section VI, generalised).
+/// target, r_j = |τ_σ(j) − f_j| and θ_j its bearing (paper Section VI, generalised), s_j = 0.
 inline core::StateVector EquilibriumState(const core::Scenario& s) {
   const core::StateLayout layout(s);
   core::StateVector x(layout.size());
@@ -180,6 +185,10 @@ inline core::StateVector EquilibriumState(const core::Scenario& s) {
   for (int j = 0; j < s.num_shadowers(); ++j) {
     const core::Shadower& r = s.shadowers[static_cast<std::size_t>(j)];
     const core::Vec2& tau = s.shadowees[static_cast<std::size_t>(r.chases)].target;
+    if (layout.at_infinity(j)) {
+      x[layout.s(j)] = 0.0;  // q_j = τ − 0·d_j
+      continue;
+    }
     x[layout.r(j)] = (tau - r.focal_point).norm();
     x[layout.theta(j)] = Bearing(r.focal_point, tau);
   }
@@ -308,6 +317,19 @@ inline core::Scenario RandomScenario(Random& rng, const RandomScenarioOptions& o
     const core::Vec2 p = z[static_cast<std::size_t>(r.chases)];
     const core::Vec2 tau = s.shadowees[static_cast<std::size_t>(r.chases)].target;
     const int i = M + j;
+    if (o.at_infinity_probability > 0.0 && rng.Bernoulli(o.at_infinity_probability)) {
+      // docs/MATH.md G: q_j(0) = p − s_j(0) d_j, d_j from the shadower towards its shadowee.
+      int tries = 0;
+      for (;; ++tries) {
+        if (tries == internal::kMaxTries) internal::GiveUp(r.id);
+        r.focal_direction = core::UnitVector(rng.Angle());
+        r.initial_distance = rng.Uniform(1.0, 0.5 * h);
+        z[static_cast<std::size_t>(i)] = p - r.initial_distance * *r.focal_direction;
+        if (RobotMargin(s, z, i, placed) >= margin) break;
+      }
+      placed.push_back(i);
+      continue;
+    }
     int tries = 0;
     for (;; ++tries) {
       if (tries == internal::kMaxTries) internal::GiveUp(r.id);
@@ -336,8 +358,8 @@ struct RandomStateOptions {
 };
 
 /// A random state x in D with margin: shadowees uniform in the workspace, shadowers at uniform
-/// (r, θ); robots are placed one at a time and each is redrawn until it clears everything
-/// placed before it.
+/// (r, θ) (at infinity: s ∈ [0.3, max_r_factor · h] m); robots are placed one at a time and each is
+/// redrawn until it clears everything placed before it.
 inline core::StateVector RandomState(const core::Scenario& s, Random& rng,
                                      const RandomStateOptions& o = {}) {
   const core::StateLayout layout(s);
@@ -358,6 +380,13 @@ inline core::StateVector RandomState(const core::Scenario& s, Random& rng,
         const int j = i - M;
         const core::Shadower& r = s.shadowers[static_cast<std::size_t>(j)];
         const core::Vec2& p = z[static_cast<std::size_t>(r.chases)];
+        if (r.at_infinity()) {
+          const double distance = rng.Uniform(0.3, o.max_r_factor * h);
+          x[layout.s(j)] = distance;
+          z[static_cast<std::size_t>(i)] = p - distance * *r.focal_direction;
+          if (RobotMargin(s, z, i, placed) >= o.margin) break;
+          continue;
+        }
         const double theta = o.on_ccl ? Bearing(r.focal_point, p) : rng.Angle();
         const double radius = rng.Uniform(0.3, o.max_r_factor * 2.0 * h);
         x[layout.r(j)] = radius;
@@ -411,6 +440,21 @@ inline std::vector<StateSample> MultiRobotSamples(std::uint64_t seed, int scenar
   std::vector<StateSample> out;
   for (int n = 0; n < scenarios; ++n) {
     const core::Scenario s = RandomScenario(rng, MultiRobotOptions(rng, n, speed_limits));
+    for (int m = 0; m < per_scenario; ++m) out.push_back({s, RandomState(s, rng)});
+  }
+  return out;
+}
+
+/// Random multi-robot scenarios as MultiRobotSamples, each shadower at infinity (docs/MATH.md G)
+/// with probability ½: teams mixing both kinds of shadower, also on one shadowee.
+inline std::vector<StateSample> InfinitySamples(std::uint64_t seed, int scenarios, int per_scenario,
+                                                bool speed_limits = false) {
+  Random rng(seed);
+  std::vector<StateSample> out;
+  for (int n = 0; n < scenarios; ++n) {
+    RandomScenarioOptions o = MultiRobotOptions(rng, n, speed_limits);
+    o.at_infinity_probability = 0.5;
+    const core::Scenario s = RandomScenario(rng, o);
     for (int m = 0; m < per_scenario; ++m) out.push_back({s, RandomState(s, rng)});
   }
   return out;

@@ -2,7 +2,8 @@
 // the directional derivative of L along the closed loop (which checks (1) and (6) together), the
 // reduction to the paper's (6), the equilibrium, each robot's share against the full evaluation,
 // the exactness of RequiredRobots, and the speed limits on the true velocity (docs/MATH.md E, F)
-// for teams mixing holonomic and unicycle robots.
+// for teams mixing holonomic and unicycle robots, and for teams mixing shadowers with focal
+// points and at infinity (docs/MATH.md G).
 
 #include "common/core/controller.h"
 
@@ -40,6 +41,7 @@ using testing::PaperSamples;
 std::vector<Sample> AllSamples(std::uint64_t seed) {
   std::vector<Sample> out = PaperSamples(seed, 200);
   for (Sample& s : MultiRobotSamples(seed + 1, 40, 5)) out.push_back(std::move(s));
+  for (Sample& s : testing::InfinitySamples(seed + 2, 30, 5)) out.push_back(std::move(s));
   return out;
 }
 
@@ -79,7 +81,7 @@ TEST(ControllerTest, LdotIsMinusDeltaWeightedSpeed) {
     EXPECT_LE(L_dot, 0.0);
     worst = std::max(worst, std::abs(L_dot - expected) / std::max(1e-300, std::abs(expected)));
   }
-  std::printf("L_dot vs -sum delta u^2, 400 points: max rel err %.3g\n", worst);
+  std::printf("L_dot vs -sum delta u^2, 550 points: max rel err %.3g\n", worst);
 }
 
 // The L̇ of AllInputs against the directional derivative of L along the closed-loop field
@@ -127,7 +129,7 @@ TEST(ControllerTest, LdotIsDirectionalDerivativeAlongClosedLoop) {
   double in_tol = 0.0;
   const double worst = WorstDirectionalError(AllSamples(102), &in_tol);
   std::printf(
-      "L_dot vs d/de L(x + e dx/dt), 400 points: max err / max(1, |L_dot|) = %.3g "
+      "L_dot vs d/de L(x + e dx/dt), 550 points: max err / max(1, |L_dot|) = %.3g "
       "(%.3g of tol)\n",
       worst, in_tol);
 }
@@ -266,10 +268,14 @@ TEST(ControllerTest, InputMatchesFiniteDifferenceLaw) {
       double lever = 1.0;  // the θ_j differences are divided by ρ_j
       if (layout.is_shadower(i)) {
         const int j = i - layout.num_shadowees();
-        w = dL[layout.r(j)] * UnitVector(sample.x[layout.theta(j)]);
+        // G: w = −(∂L/∂s) d at infinity.
+        w = layout.at_infinity(j) ? Vec2(-dL[layout.s(j)] * *s.shadowers[Idx(j)].focal_direction)
+                                  : Vec2(dL[layout.r(j)] * UnitVector(sample.x[layout.theta(j)]));
       } else {
+        // ∂L/∂p_k of L(x) is G's total derivative: the chasers at infinity move with p_k.
         w = Vec2(dL[layout.p(i)], dL[layout.p(i) + 1]);
         for (int j : L.Chasers(i)) {
+          if (layout.at_infinity(j)) continue;
           const double theta = sample.x[layout.theta(j)];
           const double rho = (z[Idx(i)] - s.shadowers[Idx(j)].focal_point).norm();
           w += dL[layout.theta(j)] / rho * UnitNormal(theta);
@@ -284,7 +290,7 @@ TEST(ControllerTest, InputMatchesFiniteDifferenceLaw) {
       worst = std::max(worst, (in.w - w).norm() / std::max(1.0, w.norm()));
     }
   }
-  std::printf("w from central differences of L(x), 400 points: max rel err %.3g\n", worst);
+  std::printf("w from central differences of L(x), 550 points: max rel err %.3g\n", worst);
 }
 
 TEST(ControllerTest, ZeroInputAtEquilibrium) {
@@ -320,6 +326,10 @@ TEST(ControllerTest, ShareInputEqualsAllInputs) {
   std::vector<Sample> samples = MultiRobotSamples(106, 60, 4);
   for (Sample& s : MultiRobotSamples(107, 20, 5, /*speed_limits=*/true)) samples.push_back(s);
   for (Sample& s : testing::MixedSamples(1071, 30, 5)) samples.push_back(s);
+  for (Sample& s : testing::InfinitySamples(1072, 20, 4)) samples.push_back(s);
+  for (Sample& s : testing::InfinitySamples(1073, 20, 4, /*speed_limits=*/true)) {
+    samples.push_back(s);
+  }
   for (const Sample& s : PaperSamples(108, 50)) samples.push_back(s);
   for (const Sample& sample : samples) {
     const LyapunovFunction L(sample.scenario);
@@ -343,11 +353,25 @@ TEST(ControllerTest, ShareInputEqualsAllInputs) {
   }
 }
 
-// Sets the state of robot i (x_k, y_k or r_j, θ_j) to (v0, v1).
+// Whether robot i has one state entry (a shadower at infinity, s_j) rather than two.
+bool OneEntry(const StateLayout& layout, int i) {
+  return layout.is_shadower(i) && layout.at_infinity(i - layout.num_shadowees());
+}
+
+// Sets the state of robot i (x_k, y_k or r_j, θ_j; s_j alone at infinity) to (v0, v1).
 void SetRobotState(const StateLayout& layout, int i, double v0, double v1, StateVector* x) {
   const std::size_t at = layout.is_shadower(i) ? layout.r(i - layout.num_shadowees()) : layout.p(i);
   (*x)[at] = v0;
-  (*x)[at + 1] = v1;
+  if (!OneEntry(layout, i)) (*x)[at + 1] = v1;
+}
+
+// Whether one of robots a, b is a shadower at infinity chasing the other.
+bool AtInfinityWithItsShadowee(const Scenario& s, const StateLayout& layout, int a, int b) {
+  const auto chases_at_infinity = [&](int j_robot, int k) {
+    if (!OneEntry(layout, j_robot)) return false;
+    return s.shadowers[Idx(j_robot - layout.num_shadowees())].chases == k;
+  };
+  return chases_at_infinity(a, b) || chases_at_infinity(b, a);
 }
 
 bool BitIdentical(const ControlInput& a, const ControlInput& b) {
@@ -360,6 +384,7 @@ bool BitIdentical(const ControlInput& a, const ControlInput& b) {
 TEST(ControllerTest, RequiredRobotsAreExact) {
   std::vector<Sample> samples = MultiRobotSamples(109, 60, 3);
   for (Sample& s : testing::MixedSamples(1091, 20, 3)) samples.push_back(s);
+  for (Sample& s : testing::InfinitySamples(1092, 20, 3)) samples.push_back(s);
   Random rng(110);
   for (int n = 0; n < 20; ++n) {  // also larger scenarios with η = 0, where the sets are small
     RandomScenarioOptions o;
@@ -400,11 +425,15 @@ TEST(ControllerTest, RequiredRobotsAreExact) {
 
       for (int b : required) {
         if (b == i) continue;
+        // A shadower at infinity and its shadowee read each other's state to form
+        // q_j = p − s_j d_j, yet may not depend on it: U_j = ½ s_j² does not involve p, so
+        // without obstacle and pair terms of q_j the dependence cancels exactly (G).
+        if (AtInfinityWithItsShadowee(s, layout, i, b)) continue;
         StateVector moved = sample.x;
         const std::size_t at =
             layout.is_shadower(b) ? layout.r(b - layout.num_shadowees()) : layout.p(b);
         moved[at] *= 1.0 + 1e-3;
-        moved[at + 1] += 1e-3;
+        if (!OneEntry(layout, b)) moved[at + 1] += 1e-3;
         ControlInput changed;
         if (!ShareInput(L, i, moved, &ws, &changed)) continue;  // left D: nothing to compare
         EXPECT_FALSE(BitIdentical(changed, reference))
@@ -437,9 +466,21 @@ double TrueVelocityGauge(const Scenario& s, const StateVector& x, int robot, con
   return LimitsOf(s, robot, psi).Gauge(z_dot);
 }
 
+// The part of shadower j's true velocity its shadowee sets (docs/MATH.md E): r θ̇ e⊥(θ), or at
+// infinity the shadowee's whole velocity ṗ_σ(j) (G: q̇ = ṗ_σ − ṡ d).
+Vec2 ForcedVelocity(const Scenario& s, const StateLayout& layout, const StateVector& x,
+                    const StateVector& dxdt, const std::vector<Vec2>& z_dot, int j) {
+  if (layout.at_infinity(j)) return z_dot[Idx(s.shadowers[Idx(j)].chases)];
+  const double theta = x[layout.theta(j)];
+  return x[layout.r(j)] * dxdt[layout.theta(j)] * UnitNormal(theta);
+}
+
 TEST(ControllerTest, SpeedLimitsBoundTheTrueVelocityAndKeepLyapunovDecrease) {
   std::vector<Sample> samples = MultiRobotSamples(111, 60, 5, /*speed_limits=*/true);
   for (Sample& s : testing::MixedSamples(1111, 80, 5)) samples.push_back(s);
+  for (Sample& s : testing::InfinitySamples(1112, 60, 5, /*speed_limits=*/true)) {
+    samples.push_back(s);
+  }
   int limited = 0;
   int limited_by_chaser = 0;
   for (const Sample& sample : samples) {
@@ -482,9 +523,9 @@ TEST(ControllerTest, SpeedLimitsBoundTheTrueVelocityAndKeepLyapunovDecrease) {
       if (scale < 1.0) ++limited;
       if (layout.is_shadower(i)) {
         const int j = i - layout.num_shadowees();
-        const double theta = sample.x[layout.theta(j)];
-        // t = r θ̇ e⊥(θ): set by the shadowee, within the share of the shadower's limits.
-        const Vec2 t = sample.x[layout.r(j)] * dxdt[layout.theta(j)] * UnitNormal(theta);
+        // t = r θ̇ e⊥(θ), at infinity ṗ_σ: set by the shadowee, within the share of the
+        // shadower's limits.
+        const Vec2 t = ForcedVelocity(s, layout, sample.x, dxdt, z_dot, j);
         EXPECT_LE(TrueVelocityGauge(s, sample.x, i, t), kTangentialShare * (1.0 + 1e-12));
         if (scale < 1.0) {
           EXPECT_GE(g, 1.0 - 1e-12) << "shadower " << j << " not maximal";
@@ -495,8 +536,7 @@ TEST(ControllerTest, SpeedLimitsBoundTheTrueVelocityAndKeepLyapunovDecrease) {
       // The shadowee's scale is set by its own limits or by one chaser's share.
       double tightest = g;
       for (int j : L.Chasers(i)) {
-        const double theta = sample.x[layout.theta(j)];
-        const Vec2 t = sample.x[layout.r(j)] * dxdt[layout.theta(j)] * UnitNormal(theta);
+        const Vec2 t = ForcedVelocity(s, layout, sample.x, dxdt, z_dot, j);
         const double share =
             TrueVelocityGauge(s, sample.x, layout.shadower_robot(j), t) / kTangentialShare;
         if (share > g) ++limited_by_chaser;

@@ -49,6 +49,29 @@ TEST(StateTest, LayoutIndices) {
   EXPECT_TRUE(layout.is_shadower(2));
 }
 
+// docs/MATH.md G: a shadower at infinity has the one entry s_j; the others keep (r_j, θ_j) in
+// shadower order, the headings follow.
+TEST(StateTest, LayoutWithShadowersAtInfinity) {
+  Scenario s;
+  s.shadowees.resize(2);
+  s.shadowers.resize(3);
+  s.shadowers[1].focal_direction = Vec2(0.0, 1.0);
+  s.shadowers[2].kinematics = Kinematics::kUnicycle;
+  const StateLayout layout(s);
+  EXPECT_TRUE(layout.any_at_infinity());
+  EXPECT_FALSE(layout.at_infinity(0));
+  EXPECT_TRUE(layout.at_infinity(1));
+  EXPECT_EQ(layout.r(0), 4u);
+  EXPECT_EQ(layout.theta(0), 5u);
+  EXPECT_EQ(layout.s(1), 6u);
+  EXPECT_EQ(layout.r(2), 7u);
+  EXPECT_EQ(layout.theta(2), 8u);
+  EXPECT_EQ(layout.heading(layout.shadower_robot(2)), 9u);
+  EXPECT_EQ(layout.size(), 10u);
+  EXPECT_EQ(StateLayout::WithoutHeadings(s).size(), 9u);
+  EXPECT_FALSE(StateLayout(2, 3).any_at_infinity());
+}
+
 TEST(StateTest, InitialStateAndPositionsOfPaperScenario2) {
   const Scenario s = testing::PaperScenario2();
   const StateVector x = InitialState(s);

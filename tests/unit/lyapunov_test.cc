@@ -101,8 +101,9 @@ TEST(LyapunovGradientTest, MultiRobotMatchesCentralDifferences) {
               e.worst_relative, e.worst_in_tolerances);
 }
 
-// ∂L/∂x of the state by the chain rule from ∇_z L (∂q_j/∂r_j = e(θ_j), ∂q_j/∂θ_j = r_j e⊥(θ_j),
-// p_k enters only z_k) against central differences of L(x) in every state coordinate.
+// ∂L/∂x of the state by the chain rule from ∇_z L (∂q_j/∂r_j = e(θ_j), ∂q_j/∂θ_j = r_j e⊥(θ_j);
+// at infinity ∂q_j/∂s_j = −d_j and ∂q_j/∂p_σ(j) = I, docs/MATH.md G) against central
+// differences of L(x) in every state coordinate.
 GradientErrors CheckStateGradient(const std::vector<Sample>& samples) {
   GradientErrors errors;
   for (const Sample& sample : samples) {
@@ -120,15 +121,22 @@ GradientErrors CheckStateGradient(const std::vector<Sample>& samples) {
       chain[layout.p(k) + 1] = grad[Idx(k)].y();
     }
     for (int j = 0; j < s.num_shadowers(); ++j) {
-      const double theta = sample.x[layout.theta(j)];
       const Vec2& g = grad[Idx(layout.shadower_robot(j))];
+      if (layout.at_infinity(j)) {
+        const int k = s.shadowers[Idx(j)].chases;
+        chain[layout.s(j)] = -g.dot(*s.shadowers[Idx(j)].focal_direction);  // L_s
+        chain[layout.p(k)] += g.x();  // the total derivative in p_k
+        chain[layout.p(k) + 1] += g.y();
+        continue;
+      }
+      const double theta = sample.x[layout.theta(j)];
       chain[layout.r(j)] = g.dot(UnitVector(theta));                              // L_r
       chain[layout.theta(j)] = sample.x[layout.r(j)] * g.dot(UnitNormal(theta));  // L_θ
     }
     // A θ step moves q by r h: the rounding floor of a θ coordinate scales with r.
     std::vector<double> lever(layout.size(), 1.0);
     for (int j = 0; j < s.num_shadowers(); ++j) {
-      lever[layout.theta(j)] = std::max(1.0, sample.x[layout.r(j)]);
+      if (!layout.at_infinity(j)) lever[layout.theta(j)] = std::max(1.0, sample.x[layout.r(j)]);
     }
     for (std::size_t i = 0; i < layout.size(); ++i) {
       StateVector xp = sample.x;
@@ -152,15 +160,17 @@ GradientErrors CheckStateGradient(const std::vector<Sample>& samples) {
 TEST(LyapunovGradientTest, ChainRuleToStateMatchesCentralDifferences) {
   const GradientErrors paper = CheckStateGradient(PaperSamples(20240603, 200));
   const GradientErrors multi = CheckStateGradient(MultiRobotSamples(20240604, 40, 5));
+  const GradientErrors infinity = CheckStateGradient(testing::InfinitySamples(20240605, 40, 5));
   std::printf(
-      "dL/dx (x, y, r, theta), paper 200 points: max rel err %.3g (%.3g of tol); "
-      "multi-robot 200 points: %.3g (%.3g of tol)\n",
+      "dL/dx (x, y, r, theta, s), paper 200 points: max rel err %.3g (%.3g of tol); "
+      "multi-robot 200 points: %.3g (%.3g of tol); at infinity 200 points: %.3g (%.3g of tol)\n",
       paper.worst_relative, paper.worst_in_tolerances, multi.worst_relative,
-      multi.worst_in_tolerances);
+      multi.worst_in_tolerances, infinity.worst_relative, infinity.worst_in_tolerances);
 }
 
 TEST(LyapunovTest, NonNegativeInDomain) {
-  for (const auto& samples : {PaperSamples(11, 500), MultiRobotSamples(12, 50, 10)}) {
+  for (const auto& samples : {PaperSamples(11, 500), MultiRobotSamples(12, 50, 10),
+                              testing::InfinitySamples(14, 30, 10)}) {
     for (const Sample& sample : samples) {
       const LyapunovFunction L(sample.scenario);
       const double value = LOfState(L, sample.scenario, sample.x);
@@ -185,6 +195,56 @@ TEST(LyapunovTest, ZeroAtEquilibrium) {
     EXPECT_GE(value, 0.0);
     for (const Vec2& g : grad) EXPECT_LE(g.norm(), 1e-12);
   }
+}
+
+TEST(LyapunovTest, ZeroAtEquilibriumAtInfinity) {
+  for (const Sample& sample : testing::InfinitySamples(15, 30, 1)) {
+    const Scenario& s = sample.scenario;
+    const LyapunovFunction L(s);
+    std::vector<Vec2> z;
+    RobotPositions(s, testing::EquilibriumState(s), &z);
+    std::vector<Vec2> grad;
+    // s_j = 0 puts q_j on τ exactly, the focal-point shadowers to rounding as above.
+    EXPECT_LE(L.ValueAndGradient(z, &grad), 1e-24);
+    for (const Vec2& g : grad) EXPECT_LE(g.norm(), 1e-12);
+  }
+}
+
+// docs/MATH.md G by hand: a shadowee at p = (3, 4) with target τ = 0, its shadower at infinity
+// with d = (1, 0) and s = 2 (q = (1, 4)), one obstacle at (0, 10) of radius 1, β = 1:
+// L = ½|p|² + ½|p|² / W_p + α_j ½ s² + ½ s² / W_q, W = ½(|z − o|² − 1), no γ term.
+TEST(LyapunovTest, ShadowerAtInfinityByHand) {
+  Scenario s;
+  Shadowee e;
+  e.id = "prey";
+  e.initial_position = {3.0, 4.0};
+  e.target = {0.0, 0.0};
+  s.shadowees.push_back(e);
+  Shadower h;
+  h.id = "bat";
+  h.chases = 0;
+  h.focal_direction = Vec2(1.0, 0.0);
+  h.initial_distance = 2.0;
+  h.gains.alpha = 1.5;
+  h.gains.gamma = 7.0;  // unread at infinity
+  s.shadowers.push_back(h);
+  s.obstacles.push_back({"rock", {0.0, 10.0}, 1.0});
+  const StateVector x = InitialState(s);
+  ASSERT_EQ(x.size(), 3u);  // (x, y, s)
+  EXPECT_EQ(x[2], 2.0);
+  std::vector<Vec2> z;
+  RobotPositions(s, x, &z);
+  EXPECT_EQ(z[1], Vec2(1.0, 4.0));
+  const LyapunovFunction L(s);
+  std::vector<Vec2> grad;
+  LyapunovFunction::Terms terms;
+  const double value = L.ValueAndGradient(z, &grad, &terms);
+  const double W_p = 0.5 * (9.0 + 36.0 - 1.0);
+  const double W_q = 0.5 * (1.0 + 36.0 - 1.0);
+  EXPECT_DOUBLE_EQ(terms.attraction[1], 1.5 * 0.5 * 4.0);
+  EXPECT_DOUBLE_EQ(terms.obstacle[1], 0.5 * 4.0 / W_q);
+  EXPECT_EQ(terms.singularity[0], 0.0);
+  EXPECT_DOUBLE_EQ(value, 12.5 + 12.5 / W_p + 3.0 + 2.0 / W_q);
 }
 
 TEST(LyapunovTest, OutsideDomainIsInfinite) {
@@ -429,7 +489,9 @@ TEST(LyapunovTest, RequiredRobotsByHand) {
 TEST(LyapunovTest, ShareGradientIsExactWhereItClaims) {
   // The entries of `robot` and, for a shadowee, of its chasers equal the full gradient. Both
   // sum the same terms in the same order, so they agree to rounding; 1e-12 relative is generous.
-  for (const Sample& sample : MultiRobotSamples(17, 40, 5)) {
+  std::vector<Sample> samples = MultiRobotSamples(17, 40, 5);
+  for (Sample& s : testing::InfinitySamples(171, 20, 5)) samples.push_back(s);
+  for (const Sample& sample : samples) {
     const LyapunovFunction L(sample.scenario);
     std::vector<Vec2> z;
     RobotPositions(sample.scenario, sample.x, &z);

@@ -37,6 +37,33 @@ TEST(CclDeviationTest, HandComputedCases) {
   EXPECT_EQ(CclDeviation({0, 0}, {25, 0}, {10, 0}), 0.0);
 }
 
+// docs/MATH.md G: the distance of q from the line through p with direction d.
+TEST(DirectionDeviationTest, HandComputedCases) {
+  // The line through p = (1, 2) along the x axis: (5, −1) is 3 away.
+  EXPECT_NEAR(DirectionDeviation({1, 0}, {1, 2}, {5, -1}), 3.0, kTol);
+  // On the line, behind or beyond p: 0.
+  const Vec2 d = UnitVector(0.7);
+  const Vec2 p(-4.0, 9.0);
+  EXPECT_EQ(DirectionDeviation(d, p, p - 3.0 * d), 0.0);
+  EXPECT_NEAR(DirectionDeviation(d, p, p + 2.0 * d), 0.0, kTol);
+  // 1.5 to the side, either side.
+  EXPECT_NEAR(DirectionDeviation(d, p, p - 3.0 * d + 1.5 * UnitNormal(0.7)), 1.5, kTol);
+  EXPECT_NEAR(DirectionDeviation(d, p, p - 3.0 * d - 1.5 * UnitNormal(0.7)), 1.5, kTol);
+  // Measure uses it for a shadower at infinity, whatever its (unread) focal point.
+  Scenario s;
+  s.shadowees.resize(1);
+  s.shadowees[0].initial_position = {0, 0};
+  Shadower h;
+  h.chases = 0;
+  h.focal_direction = Vec2(0, 1);
+  h.focal_point = {5, 5};
+  s.shadowers.push_back(h);
+  const LyapunovFunction L(s);
+  const InstantMeasures m = Measure(L, {{0, 0}, {0.25, -2.0}});
+  EXPECT_NEAR(m.ccl_deviation[0], 0.25, kTol);
+  EXPECT_NEAR(m.capture_distance[0], std::hypot(0.25, 2.0), kTol);
+}
+
 // Two shadowees and two shadowers, one obstacle, safety radii; every expected value by hand.
 Scenario HandScenario() {
   Scenario s;

@@ -1,7 +1,8 @@
 // The central simulator (common/core/simulator.h) on the paper's two scenarios and a
 // multi-robot scenario: L non-increasing along the run, convergence, obstacle clearance, the
 // CCL kept, and RK4's order-4 convergence to an adaptive DOPRI5 reference; teams mixing holonomic
-// and unicycle robots with speed limits that bind (docs/MATH.md E, F), checked at every stage.
+// and unicycle robots with speed limits that bind (docs/MATH.md E, F), checked at every stage;
+// teams mixing shadowers with focal points and at infinity (docs/MATH.md G).
 
 #include "common/core/simulator.h"
 
@@ -228,6 +229,51 @@ TEST_F(SimulatorTest, RandomTeamsConverge) {
   std::printf(
       "random teams: %d/20 converged, the slowest at t = %.1f s, max CCL deviation %.3g m\n",
       converged, latest, worst_ccl);
+}
+
+// Random teams in which each shadower is at infinity with probability ½ (docs/MATH.md G; both
+// kinds on one shadowee too), speed limits on every other: converged, L non-increasing, and
+// the direction from each shadower at infinity to its shadowee d exactly at every step — it
+// holds by construction, q = p − s d, so only rounding of q (≲ 1e-14 of the workspace) is left.
+TEST_F(SimulatorTest, TeamsWithShadowersAtInfinityConvergeOnTheirDirections) {
+  testing::Random rng(303);
+  int at_infinity = 0;
+  int mixed_on_one = 0;
+  double worst_direction = 0.0;
+  for (int n = 0; n < 8; ++n) {
+    testing::RandomScenarioOptions o;
+    o.num_shadowees = rng.Int(1, 2);
+    o.num_shadowers = rng.Int(2, 4);
+    o.num_obstacles = rng.Int(0, 2);
+    o.speed_limits = n % 2 == 0;
+    o.zero_beta_probability = 0.0;
+    o.at_infinity_probability = 0.5;
+    Scenario s = testing::RandomScenario(rng, o);
+    s.integration.t_max_s = 1500.0;
+    SimulationHooks hooks;
+    hooks.record = false;
+    const SimulationResult r = Simulate(s, hooks);
+    EXPECT_FALSE(r.left_domain) << "scenario " << n << ": " << r.stop_reason;
+    EXPECT_TRUE(r.summary.converged) << "scenario " << n << " stuck at L = " << r.summary.final_L;
+    EXPECT_TRUE(r.summary.L_monotone) << "scenario " << n;
+    std::vector<int> kinds(s.shadowees.size(), 0);  // bit 0: focal point, bit 1: at infinity
+    for (int j = 0; j < s.num_shadowers(); ++j) {
+      const Shadower& h = s.shadowers[Idx(j)];
+      kinds[Idx(h.chases)] |= h.at_infinity() ? 2 : 1;
+      if (!h.at_infinity()) continue;
+      ++at_infinity;
+      const double d = r.summary.shadower_max_ccl_deviation[Idx(j)];
+      EXPECT_LE(d, 1e-12) << "scenario " << n << " shadower " << j;
+      worst_direction = std::max(worst_direction, d);
+    }
+    for (int k : kinds) mixed_on_one += k == 3 ? 1 : 0;
+  }
+  EXPECT_GT(at_infinity, 4);
+  EXPECT_GT(mixed_on_one, 0);
+  std::printf(
+      "at infinity: %d shadowers, %d shadowees chased by both kinds, max distance from "
+      "the line through p with direction d %.3g m\n",
+      at_infinity, mixed_on_one, worst_direction);
 }
 
 TEST_F(SimulatorTest, Rk4ConvergesAtOrderFourPaperScenario1) {
