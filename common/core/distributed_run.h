@@ -13,7 +13,9 @@ namespace mocam::core {
 /// scenario for a distributed run; throws ScenarioError naming the first rule broken:
 ///   - control_rate_hz and time_scale are finite and > 0, stale_timeout_ms > 0;
 ///   - a lock-step run integrates with the fixed-step rk4: every process must take the same
-///     steps, which an adaptive, error-controlled step cannot promise (docs/MATH.md C).
+///     steps, which an adaptive, error-controlled step cannot promise (docs/MATH.md C);
+///   - no shadower is at infinity (docs/MATH.md G): the wire types and the agents do not carry
+///     one yet.
 void CheckDistributedRun(const Scenario& scenario, const RunOptions& run);
 
 }  // namespace mocam::core

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <limits>
 #include <optional>
 #include <regex>
 #include <set>
@@ -36,9 +37,13 @@ const Keys kIntegrationKeys = {"method",
 const Keys kShadoweeKeys = {"id",         "position",      "target",    "target_radius",
                             "gains",      "safety_radius", "max_speed", "kinematics",
                             "look_ahead", "max_turn_rate", "heading"};
-const Keys kShadowerKeys = {"id",         "focal_point", "chases",        "r",
-                            "theta",      "gains",       "safety_radius", "max_speed",
-                            "kinematics", "look_ahead",  "max_turn_rate", "heading"};
+const Keys kShadowerKeys = {
+    "id",         "focal_point", "focal_direction", "distance",      "chases",
+    "r",          "theta",       "gains",           "safety_radius", "max_speed",
+    "kinematics", "look_ahead",  "max_turn_rate",   "heading"};
+/// Keys of a shadower with a focal point that one at infinity must not have, and the other way
+/// round (docs/MATH.md G).
+const Keys kFocalPointKeys = {"r", "theta"};
 /// Keys that only a unicycle robot may carry (docs/MATH.md F).
 const Keys kUnicycleKeys = {"look_ahead", "max_turn_rate", "heading"};
 const Keys kObstacleKeys = {"id", "center", "radius"};
@@ -354,7 +359,22 @@ class Parser : public StrictYamlReader {
     ExpectMap(n, path, kShadowerKeys, "a shadower");
     Shadower h;
     h.id = Text(Require(n, path, "id"), Child(path, "id"));
-    h.focal_point = Point(Require(n, path, "focal_point"), Child(path, "focal_point"));
+    const YAML::Node direction = Get(n, "focal_direction");
+    if (direction.IsDefined()) {
+      ReadFocalDirection(n, direction, path, &h);
+    } else {
+      if (const YAML::Node v = Get(n, "distance"); v.IsDefined()) {
+        Fail(Child(path, "distance"), Render(v),
+             "only a shadower at infinity has it (with focal_direction, docs/MATH.md G); a "
+             "shadower with a focal point starts at r from it");
+      }
+      if (!Get(n, "focal_point").IsDefined()) {
+        Fail(Child(path, "focal_point"), "",
+             "required key is missing: a shadower has a focal_point, or a focal_direction for a "
+             "focal point at infinity (docs/MATH.md G)");
+      }
+      h.focal_point = Point(Require(n, path, "focal_point"), Child(path, "focal_point"));
+    }
     const std::string chases = Text(Require(n, path, "chases"), Child(path, "chases"));
     for (std::size_t k = 0; k < s.shadowees.size() && h.chases < 0; ++k) {
       if (s.shadowees[k].id == chases) h.chases = static_cast<int>(k);
@@ -365,22 +385,68 @@ class Parser : public StrictYamlReader {
       Fail(Child(path, "chases"), Printable(chases),
            "no shadowee has this id; a shadower chases one of the shadowees: " + ids);
     }
-    h.initial_r = Number(Require(n, path, "r"), Child(path, "r"), Bound::kPositive);
-    const Vec2 p = s.shadowees[static_cast<std::size_t>(h.chases)].initial_position;
-    if (const YAML::Node v = Get(n, "theta"); v.IsDefined()) {
-      h.initial_theta = Number(v, Child(path, "theta"), Bound::kAny);
-    } else if (p != h.focal_point) {
-      // Start on the CCL (docs/MATH.md A): θ(0) is the bearing of the chased shadowee from f.
-      // On the focal point the bearing is undefined; ValidateScenario rejects that (S = 0, (3)).
-      h.initial_theta = std::atan2(p.y() - h.focal_point.y(), p.x() - h.focal_point.x());
+    if (h.at_infinity()) {
+      h.initial_distance =
+          Number(Require(n, path, "distance"), Child(path, "distance"), Bound::kPositive);
+    } else {
+      ReadFocalPointStart(n, path, s, &h);
     }
     h.gains = defaults.gains;
     if (const YAML::Node v = Get(n, "gains"); v.IsDefined()) {
       ReadGains(v, Child(path, "gains"), &h.gains, /*is_shadower=*/true, /*is_defaults=*/false);
+      if (const YAML::Node g = Get(v, "gamma"); h.at_infinity() && g.IsDefined()) {
+        Fail(Child(Child(path, "gains"), "gamma"), Render(g),
+             "not allowed for a shadower at infinity: gamma weighs the singularity term "
+             "gamma V/S of (5), which has no focal point to avoid (docs/MATH.md G)");
+      }
     }
     ReadRobotCommon(n, path, defaults, &h.safety_radius, &h.max_speed);
     ReadBody(n, path, defaults, &h.kinematics, &h.unicycle);
     return h;
+  }
+
+  /// d_j of a shadower at infinity, normalised (docs/MATH.md G), and the keys it excludes.
+  void ReadFocalDirection(const YAML::Node& n, const YAML::Node& direction, const std::string& path,
+                          Shadower* h) {
+    if (const YAML::Node v = Get(n, "focal_point"); v.IsDefined()) {
+      Fail(Child(path, "focal_point"), Render(v),
+           "not allowed with focal_direction: a shadower has a focal point or a focal point at "
+           "infinity in the direction focal_direction, not both (docs/MATH.md G)");
+    }
+    for (const std::string& key : kFocalPointKeys) {
+      if (const YAML::Node v = Get(n, key); v.IsDefined()) {
+        Fail(Child(path, key), Render(v),
+             "not allowed for a shadower at infinity (focal_direction): its state is its "
+             "distance from its shadowee along that direction, the key distance "
+             "(docs/MATH.md G)");
+      }
+    }
+    const std::string key = Child(path, "focal_direction");
+    const Vec2 d = Pair(direction, key, Bound::kAny, "[dx, dy]");
+    const double length = d.norm();
+    if (!(length > 0.0) || !std::isfinite(length)) {
+      Fail(key, Render(direction),
+           "must be a non-zero direction [dx, dy] (from the shadower towards its shadowee; "
+           "it is normalised)");
+    }
+    // A direction already unit to rounding, as the writer writes one, is kept bit for bit so that
+    // a written scenario reads back identical.
+    h->focal_direction =
+        std::abs(length - 1.0) <= 4 * std::numeric_limits<double>::epsilon() ? d : Vec2(d / length);
+  }
+
+  /// r_j(0) and θ_j(0) of a shadower with a focal point.
+  void ReadFocalPointStart(const YAML::Node& n, const std::string& path, const Scenario& s,
+                           Shadower* h) {
+    h->initial_r = Number(Require(n, path, "r"), Child(path, "r"), Bound::kPositive);
+    const Vec2 p = s.shadowees[static_cast<std::size_t>(h->chases)].initial_position;
+    if (const YAML::Node v = Get(n, "theta"); v.IsDefined()) {
+      h->initial_theta = Number(v, Child(path, "theta"), Bound::kAny);
+    } else if (p != h->focal_point) {
+      // Start on the CCL (docs/MATH.md A): θ(0) is the bearing of the chased shadowee from f.
+      // On the focal point the bearing is undefined; ValidateScenario rejects that (S = 0, (3)).
+      h->initial_theta = std::atan2(p.y() - h->focal_point.y(), p.x() - h->focal_point.x());
+    }
   }
 
   Obstacle ReadObstacle(const YAML::Node& n, const std::string& path) {

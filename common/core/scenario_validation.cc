@@ -45,6 +45,7 @@ struct RobotRef {
   std::size_t group;          ///< k for shadowee k, σ(j) for shadower j
   double d;                   ///< safety radius, m
   bool is_shadower;
+  std::string start_rule;  ///< a shadower's q(0) in the file's terms, "f + r e(theta)"
 
   std::string Label() const { return path + " '" + id + "'"; }
 };
@@ -140,20 +141,42 @@ class Validator {
     }
   }
 
+  // docs/MATH.md G: d_j a unit vector (the loader normalises it), s_j(0) > 0, a holonomic robot.
+  void CheckFocalDirection(const Shadower& h, const std::string& path) const {
+    const Vec2& d = *h.focal_direction;
+    CheckPoint(d, path + ".focal_direction");
+    if (!(std::abs(d.norm() - 1.0) <= 1e-12)) {
+      Fail(path + ".focal_direction", FormatList(d),
+           "must be a unit vector (|d| = " + FormatNumber(d.norm()) +
+               "): the direction from the shadower towards its shadowee (docs/MATH.md G)");
+    }
+    Check(h.initial_distance, Bound::kPositive, path + ".distance");
+    if (h.kinematics == Kinematics::kUnicycle) {
+      Fail(path + ".kinematics", "unicycle",
+           "not supported for a shadower at infinity (focal_direction): such a shadower must be "
+           "holonomic (docs/MATH.md G)");
+    }
+  }
+
   void CheckShadowers() const {
     const int num_shadowees = s_.num_shadowees();
     for (std::size_t j = 0; j < s_.shadowers.size(); ++j) {
       const Shadower& h = s_.shadowers[j];
       const std::string path = Indexed("shadowers", j);
       CheckId(h.id, path + ".id");
-      CheckPoint(h.focal_point, path + ".focal_point");
       if (h.chases < 0 || h.chases >= num_shadowees) {
         Fail(path + ".chases", std::to_string(h.chases),
              "must be the index of a shadowee, 0 .. " + std::to_string(num_shadowees - 1));
       }
-      Check(h.initial_r, Bound::kPositive, path + ".r");
-      Check(h.initial_theta, Bound::kAny, path + ".theta");
-      CheckGains(h.gains, path + ".gains", /*is_shadower=*/true);
+      if (h.at_infinity()) {
+        CheckFocalDirection(h, path);
+      } else {
+        CheckPoint(h.focal_point, path + ".focal_point");
+        Check(h.initial_r, Bound::kPositive, path + ".r");
+        Check(h.initial_theta, Bound::kAny, path + ".theta");
+      }
+      // γ weighs the singularity term, which a shadower at infinity does not have (G).
+      CheckGains(h.gains, path + ".gains", /*is_shadower=*/!h.at_infinity());
       Check(h.safety_radius, Bound::kNonNegative, path + ".safety_radius");
       if (h.max_speed) Check(*h.max_speed, Bound::kPositive, path + ".max_speed");
     }
@@ -237,23 +260,34 @@ class Validator {
       const Shadowee& e = s_.shadowees[k];
       const std::string path = Indexed("shadowees", k);
       robots_.push_back({path, e.id, path + ".position", FormatList(e.initial_position),
-                         e.initial_position, k, e.safety_radius, false});
+                         e.initial_position, k, e.safety_radius, false, ""});
     }
     for (std::size_t j = 0; j < s_.shadowers.size(); ++j) {
       const Shadower& h = s_.shadowers[j];
       const std::string path = Indexed("shadowers", j);
+      if (h.at_infinity()) {
+        // G: q_j = p_σ(j) − s_j d_j.
+        const Vec2 q = ChasedBy(h).initial_position - h.initial_distance * *h.focal_direction;
+        robots_.push_back({path, h.id, path + ".distance", FormatNumber(h.initial_distance), q,
+                           static_cast<std::size_t>(h.chases), h.safety_radius, true,
+                           "p - distance d"});
+        continue;
+      }
       // q_j = f_j + r_j e(θ_j) (Section II of the paper): r places the shadower on its CCL.
       const Vec2 q = h.focal_point + h.initial_r * UnitVector(h.initial_theta);
       robots_.push_back({path, h.id, path + ".r", FormatNumber(h.initial_r), q,
-                         static_cast<std::size_t>(h.chases), h.safety_radius, true});
+                         static_cast<std::size_t>(h.chases), h.safety_radius, true,
+                         "f + r e(theta)"});
     }
   }
 
   // (3) S_j = ½|p_σ(j) − f_j|² > 0 at the start, and θ_j(0) = bearing of p_σ(j) from f_j
   // (docs/MATH.md A, "Camouflage"): the shadower starts on its camouflage constraint line.
+  // A shadower at infinity starts on its line by construction and has no S (docs/MATH.md G).
   void CheckFocalPointsAndCcl() const {
     for (std::size_t j = 0; j < s_.shadowers.size(); ++j) {
       const Shadower& h = s_.shadowers[j];
+      if (h.at_infinity()) continue;
       const std::string path = Indexed("shadowers", j);
       const Shadowee& e = ChasedBy(h);
       const std::string shadowee_path = Indexed("shadowees", static_cast<std::size_t>(h.chases));
@@ -292,8 +326,9 @@ class Validator {
         const double dist = (a.z0 - o.center).norm();
         if (dist <= o.radius + a.d) {
           const std::string where =
-              a.is_shadower ? "the shadower starts at q = f + r e(theta) = " + FormatPoint(a.z0)
-                            : "the shadowee starts at p = " + FormatPoint(a.z0);
+              a.is_shadower
+                  ? "the shadower starts at q = " + a.start_rule + " = " + FormatPoint(a.z0)
+                  : "the shadowee starts at p = " + FormatPoint(a.z0);
           Fail(a.position_key, a.position_text,
                where + " inside obstacle " + ObstacleLabel(l) + ": |z - o| = " +
                    FormatNumber(dist) + " must be > ro + d = " + FormatNumber(o.radius + a.d) +
@@ -347,6 +382,7 @@ class Validator {
     }
     for (std::size_t j = 0; j < s_.shadowers.size(); ++j) {
       const Shadower& h = s_.shadowers[j];
+      if (h.at_infinity()) continue;  // no S_j (docs/MATH.md G)
       const Shadowee& e = ChasedBy(h);
       const double S = 0.5 * (e.target - h.focal_point).squaredNorm();
       if (!(S > 0.0)) {

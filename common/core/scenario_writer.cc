@@ -73,12 +73,19 @@ std::string ScenarioToYaml(const Scenario& s) {
   }
   if (!s.shadowers.empty()) out << "shadowers:\n";
   for (const Shadower& h : s.shadowers) {
-    out << "  - id: " << h.id << "\n"
-        << "    focal_point: " << Pair(h.focal_point) << "\n"
-        << "    chases: " << s.shadowees[static_cast<std::size_t>(h.chases)].id << "\n"
-        << "    r: " << Num(h.initial_r) << "\n"
-        << "    theta: " << Num(h.initial_theta) << "\n";
-    WriteGains(out, h.gains, true);
+    out << "  - id: " << h.id << "\n";
+    if (h.at_infinity()) {
+      // docs/MATH.md G: the direction and the distance replace the focal point, r and θ.
+      out << "    focal_direction: " << Pair(*h.focal_direction) << "\n"
+          << "    chases: " << s.shadowees[static_cast<std::size_t>(h.chases)].id << "\n"
+          << "    distance: " << Num(h.initial_distance) << "\n";
+    } else {
+      out << "    focal_point: " << Pair(h.focal_point) << "\n"
+          << "    chases: " << s.shadowees[static_cast<std::size_t>(h.chases)].id << "\n"
+          << "    r: " << Num(h.initial_r) << "\n"
+          << "    theta: " << Num(h.initial_theta) << "\n";
+    }
+    WriteGains(out, h.gains, !h.at_infinity());
     out << "    safety_radius: " << Num(h.safety_radius) << "\n";
     if (h.max_speed) out << "    max_speed: " << Num(*h.max_speed) << "\n";
     WriteBody(out, h.kinematics, h.unicycle);

@@ -17,6 +17,8 @@
 #include <string>
 #include <vector>
 
+#include "common/core/state.h"
+
 namespace mocam::core {
 namespace {
 
@@ -692,6 +694,50 @@ TEST(ValidateScenarioTest, AcceptsAValidScenarioBuiltInCode) {
   h.initial_theta = 0;
   s.shadowers.push_back(h);
   EXPECT_NO_THROW(ValidateScenario(s));
+}
+
+// docs/MATH.md G: the loader normalises focal_direction and reads distance; q(0) = p − s d.
+TEST(ScenarioLoaderTest, FocalDirectionIsNormalisedAndPlacesTheShadowerBehindItsShadowee) {
+  const Scenario s = LoadScenarioString(R"(version: 1
+name: bat
+shadowees:
+  - id: prey
+    position: [25, 0]
+    target: [20, 25]
+shadowers:
+  - id: bat
+    focal_direction: [0, 4]
+    chases: prey
+    distance: 6
+)",
+                                        "test.yaml");
+  const Shadower& h = s.shadowers[0];
+  ASSERT_TRUE(h.at_infinity());
+  EXPECT_EQ(*h.focal_direction, Vec2(0.0, 1.0));
+  EXPECT_EQ(h.initial_distance, 6.0);
+  std::vector<Vec2> z;
+  RobotPositions(s, InitialState(s), &z);
+  EXPECT_EQ(z[1], Vec2(25.0, -6.0));
+}
+
+// What the loader cannot produce but a scenario built in code can: a direction that is not a
+// unit vector, a non-positive distance, a unicycle at infinity. γ is not checked at infinity.
+TEST(ValidateScenarioTest, ShadowerAtInfinityRules) {
+  Scenario s = CodeBuiltScenario();
+  s.shadowers[0].focal_direction = Vec2(1.0, 0.0);
+  s.shadowers[0].initial_distance = 4.0;
+  s.shadowers[0].gains.gamma = -1.0;
+  EXPECT_NO_THROW(ValidateScenario(s));
+  Scenario long_direction = s;
+  long_direction.shadowers[0].focal_direction = Vec2(2.0, 0.0);
+  EXPECT_EQ(ValidateError(long_direction).key_path(), "shadowers[0].focal_direction");
+  Scenario no_distance = s;
+  no_distance.shadowers[0].initial_distance = 0.0;
+  EXPECT_EQ(ValidateError(no_distance).key_path(), "shadowers[0].distance");
+  Scenario unicycle = s;
+  unicycle.shadowers[0].kinematics = Kinematics::kUnicycle;
+  unicycle.shadowers[0].safety_radius = 0.5;
+  EXPECT_EQ(ValidateError(unicycle).key_path(), "shadowers[0].kinematics");
 }
 
 TEST(ValidateScenarioTest, NamesKeyValueAndRuleWithoutALine) {

@@ -72,7 +72,9 @@ void ExpectSameScenario(const Scenario& a, const Scenario& b) {
     EXPECT_EQ(a.shadowers[j].initial_theta, b.shadowers[j].initial_theta);
     EXPECT_EQ(a.shadowers[j].safety_radius, b.shadowers[j].safety_radius);
     EXPECT_EQ(a.shadowers[j].max_speed, b.shadowers[j].max_speed);
-    ExpectSameGains(a.shadowers[j].gains, b.shadowers[j].gains, true);
+    EXPECT_EQ(a.shadowers[j].focal_direction, b.shadowers[j].focal_direction);
+    EXPECT_EQ(a.shadowers[j].initial_distance, b.shadowers[j].initial_distance);
+    ExpectSameGains(a.shadowers[j].gains, b.shadowers[j].gains, !a.shadowers[j].at_infinity());
     ExpectSameBody(a.shadowers[j].kinematics, a.shadowers[j].unicycle, b.shadowers[j].kinematics,
                    b.shadowers[j].unicycle);
   }
@@ -95,6 +97,42 @@ TEST(ScenarioWriterTest, RoundTripsEveryDeployScenario) {
     ExpectSameScenario(a, LoadScenarioString(ScenarioToYaml(a), "written"));
   }
   EXPECT_GE(files, 4);
+}
+
+// Shadowers at infinity (docs/MATH.md G) beside one with a focal point on the same shadowee: the
+// normalised direction (here of [1, 2], whose components need 17 digits) and the distance read
+// back bit for bit, and no focal point, r, theta or gamma is written for them.
+TEST(ScenarioWriterTest, RoundTripsShadowersAtInfinity) {
+  const Scenario a = LoadScenarioString(R"(version: 1
+name: at-infinity
+shadowees:
+  - id: prey
+    position: [25, 0]
+    target: [20, 25]
+shadowers:
+  - id: bat
+    focal_direction: [1, 2]
+    chases: prey
+    distance: 7.300000000000001
+    gains: {alpha: 2, delta: [5, 8]}
+  - id: hunter
+    focal_point: [0, 0]
+    chases: prey
+    r: 10
+  - id: hoverfly
+    focal_direction: [0, -1]
+    chases: prey
+    distance: 3
+    max_speed: 2
+)",
+                                        "a");
+  ASSERT_TRUE(a.shadowers[0].at_infinity());
+  EXPECT_EQ(*a.shadowers[0].focal_direction, Vec2(1.0, 2.0) / std::sqrt(5.0));
+  const std::string text = ScenarioToYaml(a);
+  EXPECT_EQ(text.find("gamma"), text.rfind("gamma"));  // only the hunter's
+  const Scenario b = LoadScenarioString(text, "written");
+  ExpectSameScenario(a, b);
+  EXPECT_EQ(ScenarioToYaml(b), text);
 }
 
 // Unicycle robots with and without the optional keys (max_turn_rate, heading), values that need

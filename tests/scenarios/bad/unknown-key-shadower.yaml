@@ -1,4 +1,4 @@
-# expect: shadowers[0].speed: unknown key; allowed keys here: id, focal_point, chases, r, theta
+# expect: shadowers[0].speed: unknown key; allowed keys here: id, focal_point, focal_direction, distance, chases, r, theta
 version: 1
 name: bad-example
 shadowees:
