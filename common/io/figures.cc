@@ -129,7 +129,12 @@ void PathsFigure(const core::Scenario& s, const TraceTable& trace,
   }
   for (const core::Shadowee& se : s.shadowees)
     box.Add(se.target.x(), se.target.y(), se.target_radius);
-  for (const core::Shadower& sh : s.shadowers) box.Add(sh.focal_point.x(), sh.focal_point.y());
+  bool any_focal_point = false;
+  for (const core::Shadower& sh : s.shadowers) {
+    if (sh.at_infinity()) continue;
+    box.Add(sh.focal_point.x(), sh.focal_point.y());
+    any_focal_point = true;
+  }
   for (const core::Obstacle& o : s.obstacles) box.Add(o.center.x(), o.center.y(), o.radius);
   const double margin = std::max(1.0, 0.06 * std::max(box.x1 - box.x0, box.y1 - box.y0));
 
@@ -155,24 +160,40 @@ void PathsFigure(const core::Scenario& s, const TraceTable& trace,
     }
     *g += "EOD\n";
   }
-  *g += "$focal_points << EOD\n";
-  for (const core::Shadower& sh : s.shadowers) {
-    *g += N(sh.focal_point.x()) + "," + N(sh.focal_point.y()) + "\n";
+  if (any_focal_point) {
+    *g += "$focal_points << EOD\n";
+    for (const core::Shadower& sh : s.shadowers) {
+      if (!sh.at_infinity()) *g += N(sh.focal_point.x()) + "," + N(sh.focal_point.y()) + "\n";
+    }
+    *g += "EOD\n";
   }
-  *g += "EOD\n";
   for (std::size_t k = 0; k < s.shadowees.size(); ++k) {
     const core::Shadowee& se = s.shadowees[k];
     *g += "$target_" + std::to_string(k) + " << EOD\n" + N(se.target.x()) + "," + N(se.target.y()) +
           "," + N(se.target_radius) + "\nEOD\n";
   }
   // Camouflage constraint line of shadower j at each snapshot: the segment from f_j through q_j
-  // to p_σ(j) (to whichever of the two is farther from f_j), as x,y,dx,dy.
+  // to p_σ(j) (to whichever of the two is farther from f_j), as x,y,dx,dy. At infinity
+  // (docs/MATH.md G) the fixed-direction line through p_σ(j): from p_σ(j) back along −d_j through
+  // q_j, at least kInfinityLineShare of the span long so that it shows after capture too.
+  constexpr double kInfinityLineShare = 0.15;
+  const double line_span = std::max(box.x1 - box.x0, box.y1 - box.y0);
   for (std::size_t j = 0; j < s.shadowers.size(); ++j) {
     const core::Shadower& sh = s.shadowers[j];
     const RobotStyle& q = robots[s.shadowees.size() + j];
     const RobotStyle& p = robots[core::Idx(sh.chases)];
     *g += "$ccl_" + std::to_string(j) + " << EOD\n";
     for (std::size_t row : snapshots) {
+      if (sh.at_infinity()) {
+        const core::Vec2 zq{(*q.x)[row], (*q.y)[row]};
+        const core::Vec2 zp{(*p.x)[row], (*p.y)[row]};
+        const double length = std::max((zq - zp).norm(), kInfinityLineShare * line_span);
+        // As a difference of points, so that a zero component prints as 0, not −0.
+        const core::Vec2 end = zp - length * *sh.focal_direction;
+        *g += N(zp.x()) + "," + N(zp.y()) + "," + N(end.x() - zp.x()) + "," + N(end.y() - zp.y()) +
+              "\n";
+        continue;
+      }
       const core::Vec2 f = sh.focal_point;
       const core::Vec2 zq{(*q.x)[row], (*q.y)[row]};
       const core::Vec2 zp{(*p.x)[row], (*p.y)[row]};
@@ -289,9 +310,11 @@ void PathsFigure(const core::Scenario& s, const TraceTable& trace,
   *g += starts + "EOD\n" + ends + "EOD\n\n";
   plots.push_back("$starts using 1:2 with points pt 6 ps 2 lw 2 lc rgb 'black' title 'start'");
   plots.push_back("$ends using 1:2 with points pt 7 ps 1.2 lc rgb 'black' title 'end'");
-  plots.push_back(
-      "$focal_points using 1:2 with points pt 2 ps 2.5 lw 2.5 lc rgb '#c00000' "
-      "title 'focal point'");
+  if (any_focal_point) {
+    plots.push_back(
+        "$focal_points using 1:2 with points pt 2 ps 2.5 lw 2.5 lc rgb '#c00000' "
+        "title 'focal point'");
+  }
 
   *g += "plot ";
   for (std::size_t i = 0; i < plots.size(); ++i) {

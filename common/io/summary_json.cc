@@ -146,6 +146,11 @@ nlohmann::ordered_json SummaryJson(const core::RunSummary& summary, const core::
         {"max_ccl_deviation", n < summary.shadower_max_ccl_deviation.size()
                                   ? nlohmann::ordered_json(summary.shadower_max_ccl_deviation[n])
                                   : nlohmann::ordered_json(nullptr)}};
+    // docs/MATH.md G: the direction its max_ccl_deviation is measured against; only for a
+    // shadower at infinity, so that other summaries keep their keys.
+    if (sh.at_infinity()) {
+      entry["focal_direction"] = {sh.focal_direction->x(), sh.focal_direction->y()};
+    }
     AddCommandedPeak(sh, peak_of(scenario.shadowees.size() + n), &entry);
     robots.push_back(std::move(entry));
   }

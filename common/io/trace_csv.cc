@@ -43,7 +43,9 @@ std::vector<std::string> TraceColumnNames(const core::LyapunovFunction& L) {
   for (int i = 0; i < s.num_robots(); ++i) {
     const std::string& id = core::RobotId(s, i);
     for (const char* c : {".x", ".y", ".vx", ".vy"}) names.push_back(id + c);
-    if (i >= s.num_shadowees()) {
+    if (i >= s.num_shadowees() && layout.at_infinity(i - s.num_shadowees())) {
+      names.push_back(id + ".s");  // docs/MATH.md G: its one state entry
+    } else if (i >= s.num_shadowees()) {
       names.push_back(id + ".r");
       names.push_back(id + ".theta");
     }
@@ -130,8 +132,8 @@ void TraceCsvWriter::Append(const core::TraceRow& row) {
     AppendCell(row.velocity[core::Idx(i)].y(), &line_);
     if (layout_.is_shadower(i)) {
       const int j = i - s.num_shadowees();
-      AppendCell(row.x[layout_.r(j)], &line_);
-      AppendCell(row.x[layout_.theta(j)], &line_);
+      AppendCell(row.x[layout_.r(j)], &line_);  // r_j, or s_j at infinity
+      if (!layout_.at_infinity(j)) AppendCell(row.x[layout_.theta(j)], &line_);
     }
     if (layout_.is_unicycle(i)) {
       AppendCell(row.heading[core::Idx(i)], &line_);

@@ -6,7 +6,8 @@
 ///
 /// Columns, in this order, robots in scenario order (shadowees, then shadowers):
 ///   t;
-///   per robot <id>.x,<id>.y,<id>.vx,<id>.vy, for a shadower also <id>.r,<id>.theta, and for a
+///   per robot <id>.x,<id>.y,<id>.vx,<id>.vy, for a shadower also <id>.r,<id>.theta (one at
+///   infinity, docs/MATH.md G: <id>.s), and for a
 ///   unicycle also <id>.heading,<id>.v,<id>.omega (ψ, forward speed, turn rate; docs/MATH.md F);
 ///   L, Ldot (L̇ = Σ w·u, = −Σ δ|u|² of (6)), Ldot_dq ((L_n − L_{n−1}) / (t_n − t_{n−1}), empty on
 ///   the first row);

@@ -1,6 +1,7 @@
 # Tests of `mocam simulate` and `mocam plot` (label `cli`); included by tests/cli/CMakeLists.txt.
 #   cli.simulate.converges.<stem>   paper-scenario-{1,2}, paper-scenario-2-unicycle-hunter,
-#                                 mixed-team-speed-limits: status 0, all outputs, then `mocam plot`
+#                                 mixed-team-speed-limits, bat-and-hunter-one-moth (a shadower at
+#                                 infinity, docs/MATH.md G): status 0, all outputs, `mocam plot`
 #   cli.simulate.not_converged                    --t-max 1: status 1, converged false
 #   cli.simulate.bad_option.<name>                status 2 and the option named on stderr,
 #                                                 nothing created
@@ -23,7 +24,7 @@ function(mocam_simulate_test name case)
 endfunction()
 
 foreach(stem paper-scenario-1 paper-scenario-2 paper-scenario-2-unicycle-hunter
-             mixed-team-speed-limits)
+             mixed-team-speed-limits bat-and-hunter-one-moth)
   mocam_simulate_test(cli.simulate.converges.${stem} converges
     FILE ${PROJECT_SOURCE_DIR}/deploy/scenarios/${stem}.yaml)
 endforeach()

@@ -168,6 +168,24 @@ TEST(GnuplotScript, DrawsAUnicyclesBodyAndHeadingAtTheSnapshots) {
   EXPECT_EQ(lines, kCclSnapshots);
 }
 
+// docs/MATH.md G: a shadower at infinity has its fixed-direction line through its shadowee drawn
+// at the snapshots (from p back along −d), and no focal point; a team with none draws no focal
+// point block at all.
+TEST(GnuplotScript, DrawsTheFixedDirectionLineOfAShadowerAtInfinity) {
+  const TempDir dir("figures-infinity");
+  Scenario s = testing::PaperScenario1();
+  s.shadowers[0].focal_direction = core::Vec2(0.0, 1.0);
+  s.shadowers[0].initial_distance = 5.0;
+  const TraceTable trace = WriteTrace(s, 20.0, dir.str());
+  const std::string g = GnuplotScript(s, trace);
+  // The first snapshot: p(0) = (25, 0), the line back along −d = (0, −1), at least 5 m long.
+  const std::size_t block = g.find("$ccl_0 << EOD\n");
+  ASSERT_NE(block, std::string::npos);
+  EXPECT_EQ(g.compare(block + 14, 8, "25,0,0,-"), 0) << g.substr(block, 60);
+  EXPECT_FALSE(Contains(g, "$focal_points"));
+  EXPECT_FALSE(Contains(g, "focal point'"));
+}
+
 TEST(GnuplotScript, NoBodyForAHolonomicTeam) {
   const TempDir dir("figures-holonomic");
   const Scenario s = testing::PaperScenario2();

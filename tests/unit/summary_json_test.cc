@@ -116,6 +116,19 @@ TEST(SummaryJson, ObservedShadoweeHasNoLVerdict) {
             r.summary.shadower_max_ccl_deviation[0]);
 }
 
+// docs/MATH.md G: a shadower at infinity carries its direction; the others keep their keys.
+TEST(SummaryJson, AShadowerAtInfinityNamesItsDirection) {
+  Scenario s = testing::PaperScenario1();
+  const Json plain = RunSummaryJson(s);
+  EXPECT_FALSE(plain["robots"][1].contains("focal_direction"));
+  s.shadowers[0].focal_direction = core::Vec2(0.6, -0.8);
+  s.shadowers[0].initial_distance = 5.0;
+  const Json j = RunSummaryJson(s);
+  EXPECT_TRUE(j["converged"].get<bool>());
+  EXPECT_EQ(j["robots"][1]["focal_direction"], Json::array({0.6, -0.8}));
+  EXPECT_LE(j["robots"][1]["max_ccl_deviation"].get<double>(), 1e-12);
+}
+
 TEST(SummaryJson, ObstacleClearanceWithObstacles) {
   const Json j = RunSummaryJson(testing::PaperScenario2());
   ASSERT_TRUE(j["min_obstacle_clearance"].is_number());

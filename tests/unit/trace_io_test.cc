@@ -115,6 +115,34 @@ TEST(TraceColumns, PaperScenario1) {
   EXPECT_EQ(TraceColumnNames(testing::PaperScenario1()), expected);
 }
 
+// The paper's scenario 1 with a second shadower at infinity (docs/MATH.md G) on the same
+// shadowee, 6 m west of it.
+Scenario WithABat() {
+  Scenario s = testing::PaperScenario1();
+  core::Shadower bat = s.shadowers[0];
+  bat.id = "bat";
+  bat.focal_direction = core::Vec2(1.0, 0.0);
+  bat.initial_distance = 6.0;
+  s.shadowers.push_back(bat);
+  core::ValidateScenario(s);
+  return s;
+}
+
+TEST(TraceColumns, AShadowerAtInfinityHasSInsteadOfRAndTheta) {
+  // clang-format off
+  const Names expected{
+      "t",
+      "shadowee.x", "shadowee.y", "shadowee.vx", "shadowee.vy",
+      "shadower.x", "shadower.y", "shadower.vx", "shadower.vy", "shadower.r", "shadower.theta",
+      "bat.x", "bat.y", "bat.vx", "bat.vy", "bat.s",
+      "L", "Ldot", "Ldot_dq",
+      "shadower.ccl", "bat.ccl", "shadower.capture_dist", "bat.capture_dist",
+      "shadowee.target_dist",
+      "shadowee.ux", "shadowee.uy", "shadower.ux", "shadower.uy", "bat.ux", "bat.uy"};
+  // clang-format on
+  EXPECT_EQ(TraceColumnNames(WithABat()), expected);
+}
+
 TEST(TraceColumns, PaperScenario2AddsObstacleClearancePerRobot) {
   const Names names = TraceColumnNames(testing::PaperScenario2());
   ASSERT_EQ(names.size(), 23u);
@@ -202,8 +230,14 @@ void ExpectExactRoundTrip(const Scenario& s, const std::vector<TraceRow>& rows) 
     ExpectBits(table, id + ".vy", column([u](const TraceRow& r) { return r.velocity[u].y(); }));
     ExpectBits(table, id + ".ux", column([u](const TraceRow& r) { return r.input[u].x(); }));
     ExpectBits(table, id + ".uy", column([u](const TraceRow& r) { return r.input[u].y(); }));
-    if (shadower) {
+    if (shadower && layout.at_infinity(i - s.num_shadowees())) {
       const int j = i - s.num_shadowees();
+      ExpectBits(table, id + ".s", column([&](const TraceRow& r) { return r.x[layout.s(j)]; }));
+      EXPECT_FALSE(table.Has(id + ".r"));
+      EXPECT_FALSE(table.Has(id + ".theta"));
+    } else if (shadower) {
+      const int j = i - s.num_shadowees();
+      EXPECT_FALSE(table.Has(id + ".s"));
       ExpectBits(table, id + ".r", column([&](const TraceRow& r) { return r.x[layout.r(j)]; }));
       ExpectBits(table, id + ".theta",
                  column([&](const TraceRow& r) { return r.x[layout.theta(j)]; }));
@@ -266,6 +300,14 @@ TEST(TraceRoundTrip, PaperScenario2IsBitExact) {
 TEST(TraceRoundTrip, TwoShadoweesThreeShadowersIsBitExact) {
   const Scenario s = TwoPreyThreeHunters();
   const std::vector<TraceRow> rows = RunRows(s, 10.0);
+  ExpectExactRoundTrip(s, rows);
+}
+
+TEST(TraceRoundTrip, AShadowerAtInfinityIsBitExact) {
+  const Scenario s = WithABat();
+  const std::vector<TraceRow> rows = RunRows(s, 10.0);
+  ASSERT_GT(rows.size(), 10u);
+  EXPECT_EQ(rows.front().x[core::StateLayout(s).s(1)], 6.0);
   ExpectExactRoundTrip(s, rows);
 }
 
