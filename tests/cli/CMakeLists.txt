@@ -123,6 +123,12 @@ foreach(case dopri5_lockstep dopri5_scenario_mode)
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(cli.run.refused.${case} PROPERTIES LABELS cli TIMEOUT 60)
 endforeach()
+# A shadower at infinity (docs/MATH.md G) runs in `mocam simulate` only.
+add_test(NAME cli.run.refused.at_infinity
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_refusal.sh $<TARGET_FILE:mocam>
+          ${PROJECT_SOURCE_DIR}/deploy/scenarios/bat-and-hunter-one-moth.yaml at_infinity
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.run.refused.at_infinity PROPERTIES LABELS cli TIMEOUT 60)
 
 # `mocam run --fleet` refuses a fleet that does not fit the run, before it starts any process
 # (tests/cli/run_fleet_refusal.sh): exit 2, the message, no output directory, no fork.

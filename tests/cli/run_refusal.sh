@@ -5,22 +5,30 @@
 #   run_refusal.sh MOCAM SCENARIO CASE
 #     dopri5_lockstep        the scenario with `method: dopri5`, --mode lockstep
 #     dopri5_scenario_mode   the same without --mode: lock-step from the scenario's run block
+#     at_infinity            the scenario as it is, whose first shadower is at infinity with
+#                            focal_direction [1, 0] (docs/MATH.md G: simulate only)
 set -euo pipefail
 mocam=$1 scenario=$2 case=$3
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 fail() { echo "FAIL: $*" >&2; exit 1; }
 
-grep -q '^  method: rk4$' "$scenario" || fail "$scenario has no '  method: rk4' line"
-if grep -qE '^ *mode: *realtime' "$scenario"; then fail "$scenario runs in real time"; fi
-sed 's/^  method: rk4$/  method: dopri5/' "$scenario" >"$work/dopri5.yaml"
-file=$work/dopri5.yaml
-pattern='dopri5\.yaml: integration\.method = dopri5: a lock-step run integrates with the fixed-step rk4'
-case $case in
-  dopri5_lockstep) args=(--mode lockstep) ;;
-  dopri5_scenario_mode) args=() ;;
-  *) fail "unknown case $case" ;;
-esac
+if [[ $case == at_infinity ]]; then
+  file=$scenario
+  pattern='shadowers\[0\]\.focal_direction = \(1, 0\): a shadower at infinity \(docs/MATH\.md G\) runs in mocam simulate only'
+  args=()
+else
+  grep -q '^  method: rk4$' "$scenario" || fail "$scenario has no '  method: rk4' line"
+  if grep -qE '^ *mode: *realtime' "$scenario"; then fail "$scenario runs in real time"; fi
+  sed 's/^  method: rk4$/  method: dopri5/' "$scenario" >"$work/dopri5.yaml"
+  file=$work/dopri5.yaml
+  pattern='dopri5\.yaml: integration\.method = dopri5: a lock-step run integrates with the fixed-step rk4'
+  case $case in
+    dopri5_lockstep) args=(--mode lockstep) ;;
+    dopri5_scenario_mode) args=() ;;
+    *) fail "unknown case $case" ;;
+  esac
+fi
 
 # Under strace when it works: the run may exec only itself and fork nothing. The control (a
 # shell that starts a child) shows the same tracing would see a process start.
