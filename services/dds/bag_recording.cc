@@ -8,6 +8,7 @@
 #include "common/dds/cdr_codec.h"
 #include "common/dds/message_types.h"
 #include "common/dds/reader.h"
+#include "common/dds/topics.h"
 #include "common/log/log.h"
 
 namespace mocam::services {
@@ -103,8 +104,9 @@ const std::map<std::string, ReaderFactory>& Factories() {
 }  // namespace
 
 BagRecording::BagRecording(std::shared_ptr<dds::Participant> participant,
-                           const std::filesystem::path& dir, bag::WriterOptions options)
-    : participant_(std::move(participant)), writer_(dir, options) {
+                           const std::filesystem::path& dir, bag::WriterOptions options,
+                           bool tapped)
+    : participant_(std::move(participant)), writer_(dir, options), tapped_(tapped) {
   thread_ = std::thread([this] { Run(); });
   // Replays the writers already discovered, then reports new ones on Fast DDS threads.
   participant_->SetWriterDiscoveryCallback([this](const dds::DiscoveredWriter& w) { Push(w); });
@@ -124,6 +126,57 @@ void BagRecording::Close() {
   thread_.join();
 }
 
+namespace {
+
+std::int64_t WallNowNs() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(
+             std::chrono::system_clock::now().time_since_epoch())
+      .count();
+}
+
+}  // namespace
+
+bool BagRecording::Tapped(const std::string& dds_topic) const {
+  return tapped_ && (dds_topic == dds::kScenarioTopic || dds_topic == dds::kRunControlTopic ||
+                     dds::RobotIdOfStateTopic(dds_topic).has_value());
+}
+
+void BagRecording::Tap(const InboxEvent& event) {
+  Sample s;
+  if (const auto* a = std::get_if<StateArrival>(&event)) {
+    if (a->stage_topic || !dds::IsValidRobotId(a->topic_robot_id)) return;
+    s.dds_topic = dds::RobotStateTopic(a->topic_robot_id);
+    s.dds_type = DdsTypeName<msg::RobotState>();
+    s.receive_ns = a->meta.reception_unix_ns;
+    s.publish_ns = a->meta.source_unix_ns;
+    s.data = dds::ToCdr(a->data);
+  } else if (const auto* scenario = std::get_if<msg::Scenario>(&event)) {
+    // The control readers pass the message alone: received now.
+    s.dds_topic = std::string(dds::kScenarioTopic);
+    s.dds_type = DdsTypeName<msg::Scenario>();
+    s.receive_ns = WallNowNs();
+    s.data = dds::ToCdr(*scenario);
+  } else if (const auto* control = std::get_if<msg::RunControl>(&event)) {
+    s.dds_topic = std::string(dds::kRunControlTopic);
+    s.dds_type = DdsTypeName<msg::RunControl>();
+    s.receive_ns = WallNowNs();
+    s.data = dds::ToCdr(*control);
+  } else {
+    return;
+  }
+  Push(std::move(s));
+}
+
+int BagRecording::TopicOf(const std::string& dds_topic, const std::string& dds_type) {
+  const auto known = topic_index_.find(dds_topic);
+  if (known != topic_index_.end()) return known->second;
+  const dds::BagTopicDecision decision = dds::PlanBagTopic(dds_topic, dds_type);
+  const int index =
+      decision.plan ? writer_.AddTopic(decision.plan->topic, decision.plan->definition) : -1;
+  topic_index_.emplace(dds_topic, index);
+  return index;
+}
+
 void BagRecording::Push(Item item) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -141,7 +194,8 @@ void BagRecording::Run() {
   auto write_all = [&] {
     for (Item& item : items) {
       if (auto* s = std::get_if<Sample>(&item)) {
-        if (s->data.empty()) continue;  // a sample ToCdr could not serialise
+        if (s->topic < 0) s->topic = TopicOf(s->dds_topic, s->dds_type);
+        if (s->data.empty() || s->topic < 0) continue;  // not serialised, or not recorded
         try {
           writer_.Write(s->topic, s->receive_ns, s->publish_ns, s->data.data(), s->data.size());
           ++written_;
@@ -189,15 +243,25 @@ void BagRecording::Run() {
   } catch (const bag::BagError& e) {
     log::Error(std::string("bag: ") + e.what());
   }
+  std::size_t topics = 0;
+  for (const auto& [name, index] : topic_index_) topics += index >= 0 ? 1 : 0;
   log::Info("bag: wrote " + std::to_string(written_.load()) + " messages on " +
-            std::to_string(topic_index_.size()) + " topics");
+            std::to_string(topics) + " topics");
 }
 
 void BagRecording::OnWriter(const dds::DiscoveredWriter& w) {
   if (!w.alive) return;
+  if (Tapped(w.topic)) {
+    // Read by the process itself: its samples come through Tap; the bag notes the writer.
+    const int index = TopicOf(w.topic, w.type);
+    if (index >= 0 && writers_seen_.insert(w.guid).second) {
+      writer_.AddOfferedQos(index, dds::BagQosOf(w.qos));
+    }
+    return;
+  }
   const auto known = topic_index_.find(w.topic);
   if (known != topic_index_.end()) {
-    if (writers_seen_.insert(w.guid).second) {
+    if (known->second >= 0 && writers_seen_.insert(w.guid).second) {
       writer_.AddOfferedQos(known->second, dds::BagQosOf(w.qos));
     }
     return;
@@ -220,7 +284,12 @@ void BagRecording::OnWriter(const dds::DiscoveredWriter& w) {
         factory->second(participant_, w.topic, ReaderQosFor(w.qos),
                         [this, index](std::int64_t receive_ns, std::int64_t publish_ns,
                                       std::vector<std::uint8_t> data) {
-                          Push(Sample{index, receive_ns, publish_ns, std::move(data)});
+                          Sample s;
+                          s.topic = index;
+                          s.receive_ns = receive_ns;
+                          s.publish_ns = publish_ns;
+                          s.data = std::move(data);
+                          Push(std::move(s));
                         }));
   } catch (const std::exception& e) {
     log::Error("bag: cannot subscribe to " + w.topic + ": " + e.what());
@@ -268,7 +337,7 @@ std::unique_ptr<BagRecording> StartRunBag(std::shared_ptr<dds::Participant> part
     log::Info("bag " + dir.string() + ": replacing the previous run's bag");
   }
   try {
-    return std::make_unique<BagRecording>(std::move(participant), dir, options);
+    return std::make_unique<BagRecording>(std::move(participant), dir, options, /*tapped=*/true);
   } catch (const bag::BagError& e) {
     log::Error(std::string("bag: ") + e.what());
     return nullptr;

@@ -3,6 +3,7 @@
 namespace mocam::services {
 
 void Inbox::Push(InboxEvent event) {
+  if (tap_) tap_(event);
   {
     std::lock_guard<std::mutex> lock(mutex_);
     queue_.push_back(std::move(event));

@@ -8,6 +8,7 @@
 #include <chrono>
 #include <condition_variable>
 #include <deque>
+#include <functional>
 #include <mutex>
 #include <optional>
 #include <string>
@@ -52,6 +53,12 @@ using InboxEvent = std::variant<StateArrival, WriterLost, msg::RunControl, msg::
 /// Thread-safe queue of events from Fast DDS listener threads to the service thread.
 class Inbox {
  public:
+  /// Sees every event as it is pushed, on the pushing thread (the bag recorder's copy of the
+  /// samples the service reads: services/dds/bag_recording.h). Must not block.
+  using Tap = std::function<void(const InboxEvent& event)>;
+  /// Set before anything pushes (before the readers that feed this inbox exist).
+  void SetTap(Tap tap) { tap_ = std::move(tap); }
+
   void Push(InboxEvent event);
   /// Waits until an event is queued or `deadline`; moves every queued event to `out`.
   void WaitAndDrain(std::chrono::steady_clock::time_point deadline, std::vector<InboxEvent>* out);
@@ -60,6 +67,7 @@ class Inbox {
   std::mutex mutex_;
   std::condition_variable cv_;
   std::deque<InboxEvent> queue_;
+  Tap tap_;
 };
 
 /// The run-control command of `run_id` in `event`, if it is one.

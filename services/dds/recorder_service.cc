@@ -319,6 +319,7 @@ int RunRecorder(const RecorderOptions& options) {
     if (!bag) return 2;
   }
   Inbox inbox;
+  if (bag) inbox.SetTap([&bag](const InboxEvent& e) { bag->Tap(e); });
   StatusWriter status(participant, dds::ProcessRole::kRecorder, "");
   ControlReaders control(participant, &inbox, /*scenario=*/true, /*control=*/true,
                          /*status=*/false);
