@@ -58,3 +58,11 @@ add_dependencies(robot_service_test mocam)
 # equal the recorder's; no participant.
 mocam_add_test(run_from_bag_test SOURCES run_from_bag_test.cc
                LIBS mocam_dds_test_support mocam_services LABELS unit)
+
+# `mocam replay` of a type mocam does not know (std_msgs/msg/String, the rosbag2 `talker`
+# fixture), received byte for byte (services/dds/raw_type.h): domain 146.
+mocam_add_test(replay_raw_test SOURCES replay_raw_test.cc
+               LIBS mocam_dds_test_support mocam_services LABELS dds)
+target_compile_definitions(replay_raw_test PRIVATE MOCAM_BINARY="$<TARGET_FILE:mocam>"
+                                                   MOCAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(replay_raw_test mocam)

@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
 # A run's bag reproduces the run (docs/OUTPUTS.md, "Rebuilding a run from its bag"; docs/DDS.md,
 # "mocam replay"): `mocam run` of SCENARIO cut to T_MAX seconds writes DIR/bag; then
-#  1. `mocam summary DIR/bag` rebuilds trace.csv and summary.json equal byte for byte to the
-#     live ones (lock-step; with EXPECT_SUMMARY_EQUAL=0, real time: the trace rows counted
-#     only, see docs/OUTPUTS.md for why they may differ);
-#  2. `mocam replay DIR/bag` into a fresh `mocam recorder` reproduces the trace: byte for byte in
-#     lock-step (REPLAY_EQUAL=1), else the same number of rows within one.
+#  1. `mocam summary DIR/bag` rebuilds trace.csv, summary.json and scenario.yaml equal byte for
+#     byte to the live ones (EXPECT_SUMMARY_EQUAL=0: the trace rows counted only, for a run
+#     whose recording ended on wall-clock time, docs/OUTPUTS.md);
+#     `mocam plot DIR/bag --out DIR2` rebuilds the same trace and draws it;
+#  2. `mocam replay DIR/bag` into a fresh `mocam recorder` reproduces the trace byte for byte
+#     (REPLAY_EQUAL=0: the same number of rows within one).
 #   bag_replay_run.sh SCENARIO T_MAX [mocam run options...]
 here=$(cd "$(dirname "$0")" && pwd)
 source "$here/lib.sh"
@@ -35,6 +36,16 @@ else
   ((rebuilt_rows >= live_rows - 1 && rebuilt_rows <= live_rows + 1)) ||
     fail "rebuilt trace has $rebuilt_rows rows, the live one $live_rows"
 fi
+
+# mocam plot BAG: the same run rebuilt, then drawn (status 1 only where gnuplot is missing).
+set +e; "$MOCAM" plot "$WORK/run/bag" --out "$WORK/plotted"; plot_status=$?; set -e
+if command -v gnuplot >/dev/null; then
+  ((plot_status == 0)) || fail "mocam plot of the bag exited with $plot_status"
+  [[ -s $WORK/plotted/paths.png ]] || fail "mocam plot of the bag drew no paths.png"
+else
+  ((plot_status == 1)) || fail "mocam plot of the bag without gnuplot exited with $plot_status"
+fi
+cmp "$WORK/rebuilt/trace.csv" "$WORK/plotted/trace.csv" || fail "mocam plot rebuilt another trace"
 
 # 2. The run replayed into a recorder: it needs the scenario first (transient local, kept by
 # the replay), then START, the states and DONE, as a live run sends them.
