@@ -16,6 +16,7 @@
 #include "common/dds/qos.h"
 #include "common/dds/topics.h"
 #include "common/ros2/definitions.h"
+#include "services/dds/bag_order.h"
 #include "services/dds/participant_factory.h"
 #include "services/dds/raw_type.h"
 #include "services/dds/signals_and_log.h"
@@ -170,13 +171,17 @@ int RunReplay(const ReplayOptions& options) {
 
   Log("replaying " + std::to_string(count) + " messages of " + std::to_string(tracks.size()) +
       " topics from " + options.bag + " at rate " + std::to_string(options.rate));
+  // A robot's states in its writer's order (bag_order.h), each no earlier than the one before.
+  const std::vector<bag::Message> messages = MessagesInDeliveryOrder(*reader, selected);
   std::uint64_t sent = 0;
   std::uint64_t failed = 0;
   do {
     std::optional<std::int64_t> first_ns;
+    std::int64_t at_ns = 0;
     Clock::time_point start = Clock::now();
-    reader->ForEach(selected, [&](const bag::Message& m) {
+    for (const bag::Message& m : messages) {
       if (!first_ns) first_ns = m.receive_ns;
+      at_ns = std::max(at_ns, m.receive_ns);
       Track& track = tracks.at(m.topic);
       if (track.first && options.wait_for_readers.count() > 0) {
         const Clock::time_point waited_from = Clock::now();
@@ -191,17 +196,16 @@ int RunReplay(const ReplayOptions& options) {
         start += Clock::now() - waited_from;
       }
       track.first = false;
-      const auto offset = std::chrono::duration<double>(
-          static_cast<double>(m.receive_ns - *first_ns) * 1e-9 / options.rate);
-      if (!SleepUntil(start + std::chrono::duration_cast<Clock::duration>(offset))) return false;
+      const auto offset = std::chrono::duration<double>(static_cast<double>(at_ns - *first_ns) *
+                                                        1e-9 / options.rate);
+      if (!SleepUntil(start + std::chrono::duration_cast<Clock::duration>(offset))) break;
       RawSample sample{m.data};
       if (track.writer->write(&sample)) {
         ++sent;
       } else if (failed++ == 0) {
         LogWarn("a write on " + track.name + " failed (counted, not repeated)");
       }
-      return true;
-    });
+    }
   } while (options.loop && !StopRequested());
 
   // Let every reader have what was sent (a late joiner meanwhile gets the transient-local ones).

@@ -1,7 +1,9 @@
 #include "services/dds/run_from_bag.h"
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <optional>
 #include <utility>
@@ -13,6 +15,7 @@
 #include "common/dds/identity.h"
 #include "common/dds/topics.h"
 #include "common/io/io_error.h"
+#include "services/dds/bag_order.h"
 #include "services/dds/run_recording.h"
 #include "services/dds/signals_and_log.h"
 #include "services/dds/wait_for_scenario.h"
@@ -166,9 +169,10 @@ int RunFromBag(const RunFromBagOptions& options) {
     std::vector<int> wanted;
     for (const auto& [index, kind] : kinds) wanted.push_back(index);
     std::map<int, std::uint64_t> undecodable;  // per topic
-    std::int64_t last_ns = 0;
-    reader.ForEach(wanted, [&](const bag::Message& m) {
-      last_ns = m.receive_ns;
+    std::int64_t last_ns = std::numeric_limits<std::int64_t>::min();
+    // A robot's states in its writer's order (bag_order.h); the clock never runs back.
+    for (const bag::Message& m : MessagesInDeliveryOrder(reader, wanted)) {
+      last_ns = std::max(last_ns, m.receive_ns);
       const auto& [kind, robot_id] = kinds.at(m.topic);
       std::optional<InboxEvent> event;
       if (kind == TopicKind::kScenario) {
@@ -192,10 +196,10 @@ int RunFromBag(const RunFromBagOptions& options) {
                   " at " + std::to_string(m.receive_ns) + " ns is not a " +
                   info.topics[core::Idx(m.topic)].topic.type + " (skipped, as are the like)");
         }
-        return true;
+        continue;
       }
-      return feed.OnMessage(std::move(*event), AtOf(m.receive_ns));
-    });
+      if (!feed.OnMessage(std::move(*event), AtOf(last_ns))) break;
+    }
     std::optional<RunRecording>& recording = feed.recording();
     if (!recording) {
       LogError(options.bag + ": no valid scenario on /mocam/scenario");

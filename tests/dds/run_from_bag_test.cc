@@ -196,6 +196,28 @@ TEST_F(RunFromBagTest, LockstepRunRebuiltEqualsTheLiveFiles) {
   EXPECT_NE(summary.find("\"stop_reason\": \"t_max\""), std::string::npos) << summary;
 }
 
+// A reliable reader delivers a writer's samples in order, a repaired one late: its receive time
+// is later than those of the samples delivered after it. The bag orders by receive time; the
+// rebuild restores the writer's order (bag_order.h) and equals the live files still.
+TEST_F(RunFromBagTest, ASampleRepairedLateKeepsItsPlace) {
+  const std::vector<Received> run = LockstepRun(ShortScenario());
+  RecordLive(run, dir_ / "live");
+  std::vector<Received> bagged = run;
+  int moved = 0;
+  for (std::size_t i = 10; i + 4 < bagged.size() && moved < 5; i += 40) {
+    if (bagged[i].topic.find("/state") == std::string::npos) continue;
+    // Received after the next three messages (its robot's next state among them).
+    bagged[i].at = bagged[i + 3].at + milliseconds(1) / 2;
+    ++moved;
+  }
+  ASSERT_EQ(moved, 5);
+  WriteBag(bagged, dir_ / "bag");
+  ASSERT_EQ(RunFromBag({(dir_ / "bag").string(), (dir_ / "rebuilt").string(), false}), 0);
+  for (const char* f : {io::kTraceFileName, io::kSummaryFileName}) {
+    EXPECT_EQ(Slurp(dir_ / "live" / f), Slurp(dir_ / "rebuilt" / f)) << f << " differs";
+  }
+}
+
 TEST_F(RunFromBagTest, ABagCutBeforeTheEndSaysSo) {
   std::vector<Received> run = LockstepRun(ShortScenario());
   run.resize(run.size() / 2);  // a killed recorder's bag: no DONE, half the steps
