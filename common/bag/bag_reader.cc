@@ -2,6 +2,8 @@
 // versions 4 to 9, or without one.
 
 #include <algorithm>
+#include <cstring>
+#include <fstream>
 #include <map>
 #include <optional>
 #include <system_error>
@@ -32,6 +34,19 @@ void RequireColumns(Database& db, const std::string& table,
   }
 }
 
+// A database in WAL mode (header bytes 18 and 19 are 2) without a -wal file holds everything
+// in the file itself, and no writer has it open (a writer in WAL mode keeps a -wal file).
+// Opened normally, SQLite would still create -wal and -shm files beside it; opened immutable,
+// it leaves the bag's directory as it was (the test bags of the repository among them).
+bool IdleWal(const std::filesystem::path& file) {
+  std::error_code error;
+  if (std::filesystem::exists(file.string() + "-wal", error)) return false;
+  std::ifstream in(file, std::ios::binary);
+  char header[20] = {};
+  if (!in.read(header, sizeof header)) return false;
+  return std::memcmp(header, "SQLite format 3", 16) == 0 && header[18] == 2 && header[19] == 2;
+}
+
 struct DbTopic {
   std::int64_t id = 0;
   Topic topic;
@@ -55,10 +70,14 @@ struct BagReader::Impl {
   std::vector<File> files;
   std::vector<MessageDefinition> definitions;
 
+  /// Opens the bag at `path` (BagReader's constructor).
+  void Load(const std::filesystem::path& path);
+
   // Opens and checks one database; reads its topics, definitions and schema.
   File Open(const std::filesystem::path& path) {
     File f;
-    f.db = std::make_unique<Database>(path, Database::Mode::kReadOnly);
+    f.db = std::make_unique<Database>(
+        path, IdleWal(path) ? Database::Mode::kImmutable : Database::Mode::kReadOnly);
     Database& db = *f.db;
     try {
       db.Exec("PRAGMA schema_version;");
@@ -192,7 +211,16 @@ struct BagReader::Impl {
 };
 
 BagReader::BagReader(const std::filesystem::path& path) : impl_(std::make_unique<Impl>()) {
-  Impl& r = *impl_;
+  try {
+    impl_->Load(path);
+  } catch (const std::filesystem::filesystem_error& e) {
+    // A directory that vanishes or turns unreadable while it is listed.
+    throw BagError(path.string() + ": " + e.code().message());
+  }
+}
+
+void BagReader::Impl::Load(const std::filesystem::path& path) {
+  Impl& r = *this;
   std::error_code error;
   const auto status = std::filesystem::status(path, error);
   if (!std::filesystem::exists(status)) {
@@ -210,6 +238,7 @@ BagReader::BagReader(const std::filesystem::path& path) : impl_(std::make_unique
       r.MapTopics();
       r.FromDatabase();
       r.info.bag_size = std::filesystem::file_size(path, error);
+      if (error) r.info.bag_size = 0;
       return;
     }
   }
@@ -297,7 +326,14 @@ std::optional<int> BagReader::TopicIndex(std::string_view name) const {
 
 void BagReader::ForEach(const std::vector<int>& topics,
                         const std::function<bool(const Message&)>& visit) const {
-  // Files in metadata order: rosbag2 splits a bag into consecutive spans of time.
+  // One cursor per file, merged by (timestamp, file, id): the files of a split bag are
+  // consecutive spans of time, but nothing forbids them to overlap.
+  struct Cursor {
+    const Impl::File* file;
+    Statement statement;
+    bool has_row;
+  };
+  std::vector<Cursor> cursors;
   for (const Impl::File& f : impl_->files) {
     std::string where;
     for (const auto& [id, index] : f.topic_index) {
@@ -311,21 +347,33 @@ void BagReader::ForEach(const std::vector<int>& topics,
     Statement s = f.db->Prepare("SELECT id, topic_id, timestamp, data FROM messages" +
                                 (filtered ? " WHERE topic_id IN (" + where + ")" : "") +
                                 " ORDER BY timestamp, id;");
-    Message m;
-    while (s.Step()) {
-      const std::int64_t topic_id = s.ColumnInt(1);
-      const auto it = f.topic_index.find(topic_id);
-      if (it == f.topic_index.end()) {
-        throw BagError(f.db->file().string() + ": messages row id " +
-                       std::to_string(s.ColumnInt(0)) + ": topic_id " + std::to_string(topic_id) +
-                       " is not in the topics table");
+    const bool has_row = s.Step();
+    cursors.push_back({&f, std::move(s), has_row});
+  }
+  Message m;
+  for (;;) {
+    Cursor* next = nullptr;
+    for (Cursor& c : cursors) {
+      if (c.has_row &&
+          (next == nullptr || c.statement.ColumnInt(2) < next->statement.ColumnInt(2))) {
+        next = &c;
       }
-      m.topic = it->second;
-      m.receive_ns = s.ColumnInt(2);
-      m.publish_ns = 0;
-      s.ColumnBlob(3, m.data);
-      if (!visit(m)) return;
     }
+    if (next == nullptr) return;
+    const Statement& s = next->statement;
+    const std::int64_t topic_id = s.ColumnInt(1);
+    const auto it = next->file->topic_index.find(topic_id);
+    if (it == next->file->topic_index.end()) {
+      throw BagError(next->file->db->file().string() + ": messages row id " +
+                     std::to_string(s.ColumnInt(0)) + ": topic_id " + std::to_string(topic_id) +
+                     " is not in the topics table");
+    }
+    m.topic = it->second;
+    m.receive_ns = s.ColumnInt(2);
+    m.publish_ns = 0;
+    s.ColumnBlob(3, m.data);
+    if (!visit(m)) return;
+    next->has_row = next->statement.Step();
   }
 }
 

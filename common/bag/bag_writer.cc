@@ -4,8 +4,8 @@
 #include <chrono>
 #include <cstdio>
 #include <fstream>
-#include <map>
 #include <optional>
+#include <set>
 #include <system_error>
 
 #include "common/bag/bag.h"
@@ -52,7 +52,8 @@ struct BagWriter::Impl {
   std::optional<Statement> update_metadata;
   BagInfo info;
   std::vector<std::int64_t> topic_ids;  // the topics table's id of each topic
-  std::map<std::string, bool> defined_types;
+  std::vector<std::string> qos_texts;   // QosText of each topic, as in its topics row
+  std::set<std::string> defined_types;
   bool in_transaction = false;
   std::size_t transaction_messages = 0;
   std::chrono::steady_clock::time_point transaction_start;
@@ -73,12 +74,12 @@ struct BagWriter::Impl {
              info.message_count}};
   }
 
-  void WriteMetadataFile() const {
+  void WriteMetadataFile(const std::string& metadata_text) const {
     const std::filesystem::path file = dir / "metadata.yaml";
     const std::filesystem::path temp = dir / "metadata.yaml.tmp";
     {
       std::ofstream out(temp, std::ios::trunc);
-      out << internal::MetadataText(info, Files(), true);
+      out << internal::WrapMetadata(metadata_text);
       out.close();
       if (!out) throw BagError(temp.string() + ": cannot write");
     }
@@ -88,15 +89,15 @@ struct BagWriter::Impl {
     if (error) throw BagError(file.string() + ": cannot replace: " + error.message());
   }
 
+  // Without an open transaction nothing changed since metadata.yaml was last written.
   void Commit() {
-    if (closed) return;
-    if (in_transaction) {
-      update_metadata->Bind(1, internal::MetadataText(info, Files(), false));
-      update_metadata->Run();
-      db->Exec("COMMIT;");
-      in_transaction = false;
-    }
-    WriteMetadataFile();
+    if (closed || !in_transaction) return;
+    const std::string text = internal::MetadataText(info, Files(), qos_texts);
+    update_metadata->Bind(1, text);
+    update_metadata->Run();
+    db->Exec("COMMIT;");
+    in_transaction = false;
+    WriteMetadataFile(text);
   }
 };
 
@@ -134,7 +135,8 @@ BagWriter::BagWriter(const std::filesystem::path& dir, WriterOptions options)
   Statement metadata =
       w.db->Prepare("INSERT INTO metadata (metadata_version, metadata) VALUES (?, ?);");
   metadata.Bind(1, static_cast<std::int64_t>(internal::kWrittenMetadataVersion));
-  metadata.Bind(2, internal::MetadataText(w.info, w.Files(), false));
+  const std::string text = internal::MetadataText(w.info, w.Files());
+  metadata.Bind(2, text);
   metadata.Run();
   const std::int64_t metadata_id = w.db->LastInsertId();
 
@@ -142,7 +144,7 @@ BagWriter::BagWriter(const std::filesystem::path& dir, WriterOptions options)
       w.db->Prepare("INSERT INTO messages (timestamp, topic_id, data) VALUES (?, ?, ?);"));
   w.update_metadata.emplace(w.db->Prepare(
       "UPDATE metadata SET metadata = ? WHERE id = " + std::to_string(metadata_id) + ";"));
-  w.WriteMetadataFile();
+  w.WriteMetadataFile(text);
 }
 
 BagWriter::~BagWriter() {
@@ -172,14 +174,15 @@ int BagWriter::AddTopic(const Topic& topic, const MessageDefinition& definition)
   insert.Bind(1, topic.name);
   insert.Bind(2, topic.type);
   insert.Bind(3, topic.serialization_format);
-  insert.Bind(4, internal::QosText(topic.offered_qos));
+  w.qos_texts.push_back(internal::QosText(topic.offered_qos));
+  insert.Bind(4, w.qos_texts.back());
   insert.Bind(5, topic.type_description_hash);
   insert.Run();
   w.topic_ids.push_back(w.db->LastInsertId());
   w.info.topics.push_back({topic, 0});
 
   const std::string type = definition.topic_type.empty() ? topic.type : definition.topic_type;
-  if (!definition.text.empty() && !w.defined_types[type]) {
+  if (!definition.text.empty() && w.defined_types.count(type) == 0) {
     Statement define = w.db->Prepare(
         "INSERT INTO message_definitions (topic_type, encoding, encoded_message_definition, "
         "type_description_hash) VALUES (?, ?, ?, ?);");
@@ -189,7 +192,7 @@ int BagWriter::AddTopic(const Topic& topic, const MessageDefinition& definition)
     define.Bind(4, definition.type_description_hash.empty() ? topic.type_description_hash
                                                             : definition.type_description_hash);
     define.Run();
-    w.defined_types[type] = true;
+    w.defined_types.insert(type);
   }
   return static_cast<int>(w.info.topics.size() - 1);
 }
@@ -205,7 +208,8 @@ void BagWriter::AddOfferedQos(int topic, const QosProfile& qos) {
   offered.push_back(qos);
   w.Begin();
   Statement update = w.db->Prepare("UPDATE topics SET offered_qos_profiles = ? WHERE id = ?;");
-  update.Bind(1, internal::QosText(offered));
+  w.qos_texts[index] = internal::QosText(offered);
+  update.Bind(1, w.qos_texts[index]);
   update.Bind(2, w.topic_ids[index]);
   update.Run();
 }
@@ -255,8 +259,13 @@ void BagWriter::Close() {
   w.insert_message.reset();
   w.update_metadata.reset();
   // Back to a rollback journal: the closed bag is one self-contained .db3, as ros2 bag's own,
-  // which read-only media and read-only openers read without a -shm file.
-  w.db->Exec("PRAGMA journal_mode=DELETE;");
+  // which read-only media and read-only openers read without a -shm file. Best effort: while
+  // another process has the bag open SQLite keeps WAL, and the bag is as good.
+  try {
+    w.db->Exec("PRAGMA journal_mode=DELETE;");
+  } catch (const BagError& e) {
+    log::Debug(e.what());
+  }
   w.db.reset();
 }
 
