@@ -133,3 +133,11 @@ foreach(case lockstep_scenario scenario_time_scale time_scale_option mode_option
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(cli.run.fleet_refused.${case} PROPERTIES LABELS cli TIMEOUT 60)
 endforeach()
+
+# A bad --team or MOCAM_TEAM (docs/DDS.md, "Teams"): exit 2 and the rule, from `mocam run` before
+# it starts anything and from a role before it joins DDS (tests/cli/team_refusal.sh).
+add_test(NAME cli.team_refused
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/team_refusal.sh $<TARGET_FILE:mocam>
+          ${PROJECT_SOURCE_DIR}/deploy/scenarios/paper-scenario-1.yaml
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.team_refused PROPERTIES LABELS cli TIMEOUT 60)
