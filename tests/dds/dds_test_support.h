@@ -31,6 +31,7 @@ enum TestDomain : int {
   kDomainSocketsConfined = 158,
   kDomainStateTopics = 159,
   kDomainStateTopicsRealtime = 160,
+  kDomainTeams = 177,
 };
 
 /// A participant of the local (confined) profile in `domain`, named `name`.

@@ -243,5 +243,45 @@ TEST_F(PubSubTest, DeletedAgentIsNoticedAndADuplicateTakesOver) {
   EXPECT_EQ(states.last_.incarnation, 200u);
 }
 
+// Teams (docs/DDS.md, "Teams"): on one domain, a mocam topic matches only within a team, while
+// a ROS 2 robot topic (default partition) matches across teams, as a ROS 2 node would.
+TEST_F(PubSubTest, TeamsHearOnlyThemselvesButShareTheRos2Topics) {
+  auto team_participant = [&](const std::string& name, const std::string& team) {
+    ParticipantOptions options;
+    options.profile = Profile::kLocal;
+    options.domain_id = test::kDomainTeams;
+    options.name = name;
+    options.team = team;
+    participants_.push_back(Participant::Create(options));
+    EXPECT_EQ(participants_.back()->team(), team);
+    return participants_.back();
+  };
+  auto agent = team_participant(AgentParticipantName("r1"), "lab-a");
+  auto own_recorder = team_participant("mocam/recorder", "lab-a");
+  auto other_recorder = team_participant("mocam/recorder/other", "lab-b");
+  Writer<msg::RobotState> state(agent, RobotStateTopic("r1"), RobotStateQos().writer);
+  Reader<msg::RobotState> own(own_recorder, RobotStateTopic("r1"), RobotStateQos().reader);
+  Reader<msg::RobotState> other(other_recorder, RobotStateTopic("r1"), RobotStateQos().reader);
+  Writer<geometry_msgs::msg::Twist> cmd_vel(agent, RobotCmdVelTopic("r1"), CmdVelQos().writer);
+  Reader<geometry_msgs::msg::Twist> robot(other_recorder, RobotCmdVelTopic("r1"),
+                                          CmdVelQos().reader);
+  // The ROS 2 pair matching across the teams shows that the other team's endpoints are
+  // discovered; its state reader still matches nothing.
+  ASSERT_TRUE(cmd_vel.WaitForMatched(1, kTimeout));
+  ASSERT_TRUE(robot.WaitForMatched(1, kTimeout));
+  ASSERT_TRUE(state.WaitForMatched(1, kTimeout));
+  ASSERT_TRUE(own.WaitForMatched(1, kTimeout));
+  ASSERT_TRUE(state.WaitForAcknowledgments(kTimeout));
+  ASSERT_TRUE(state.Write(ToMessage(StateOf("r1", 1, RandomIncarnation()))));
+  ASSERT_TRUE(state.WaitForAcknowledgments(kTimeout));
+  std::vector<Reader<msg::RobotState>::Sample> samples;
+  ASSERT_TRUE(own.WaitForData(kTimeout));
+  EXPECT_EQ(own.Take(&samples), 1u);
+  samples.clear();
+  EXPECT_EQ(other.Take(&samples), 0u);
+  EXPECT_EQ(other.matched(), 0u);
+  EXPECT_EQ(state.matched(), 1u);
+}
+
 }  // namespace
 }  // namespace mocam::dds
