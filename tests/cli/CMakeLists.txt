@@ -160,3 +160,11 @@ if(TARGET mocam_dds)
             -P ${CMAKE_CURRENT_SOURCE_DIR}/bag_rebuild_check.cmake)
   set_tests_properties(cli.bag_rebuild_refusals PROPERTIES LABELS cli TIMEOUT 30)
 endif()
+
+# A bad --team or MOCAM_TEAM (docs/DDS.md, "Teams"): exit 2 and the rule, from `mocam run` before
+# it starts anything and from a role before it joins DDS (tests/cli/team_refusal.sh).
+add_test(NAME cli.team_refused
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/team_refusal.sh $<TARGET_FILE:mocam>
+          ${PROJECT_SOURCE_DIR}/deploy/scenarios/paper-scenario-1.yaml
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.team_refused PROPERTIES LABELS cli TIMEOUT 60)

@@ -32,6 +32,7 @@ enum TestDomain : int {
   kDomainStateTopics = 159,
   kDomainStateTopicsRealtime = 160,
   kDomainStatusLateJoiner = 161,
+  kDomainTeams = 177,
 };
 
 /// A participant of the local (confined) profile in `domain`, named `name`.
