@@ -14,8 +14,10 @@ source "$here/lib.sh"
 scenario=$1
 : "${MOCAM_BAG_CHECK:?path of mocam_bag_check}"
 
-start killed "$MOCAM" record --out "$WORK/killed"
-start launcher "$MOCAM" run "$scenario" --out "$WORK/run"
+# A team named here: `mocam record` must be in the run's team (docs/DDS.md, "Teams").
+team="bag-run-$$"
+start killed "$MOCAM" record --out "$WORK/killed" --team "$team"
+start launcher "$MOCAM" run "$scenario" --out "$WORK/run" --team "$team"
 # metadata_count BAG: the message count of BAG's metadata.yaml (0 if none yet).
 metadata_count() {
   awk '/^  message_count:/ { print $2; exit }' "$1/metadata.yaml" 2>/dev/null || true
@@ -33,7 +35,7 @@ wait_for killed 10
 echo "killed mocam record after a commit of $committed messages"
 wait_log launcher "progress: t = " 60  # the run is going
 kill -0 "$(pid_of launcher)" 2>/dev/null || fail "the run was over before mocam record started"
-start late "$MOCAM" record --out "$WORK/late"
+start late "$MOCAM" record --out "$WORK/late" --team "$team"
 
 wait_for launcher 120
 ((STATUS == 0)) || fail "mocam run exited with $STATUS"
