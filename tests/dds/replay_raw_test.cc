@@ -68,7 +68,8 @@ TEST(Replay, AnUnknownTypeArrivesByteForByte) {
   fdds::DataReaderQos qos = fdds::DATAREADER_QOS_DEFAULT;
   qos.reliability().kind = fdds::RELIABLE_RELIABILITY_QOS;
   qos.history().kind = fdds::KEEP_ALL_HISTORY_QOS;
-  fdds::DataReader* reader = participant->subscriber(dds::EndpointScope::kRos2)->create_datareader(topic, qos);
+  fdds::DataReader* reader =
+      participant->subscriber(dds::EndpointScope::kRos2)->create_datareader(topic, qos);
   ASSERT_NE(reader, nullptr);
 
   const std::string log = (std::filesystem::temp_directory_path() / "mocam_replay_test.log");
