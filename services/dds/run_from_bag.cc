@@ -167,6 +167,7 @@ int RunFromBag(const RunFromBagOptions& options) {
       return 2;
     }
     std::vector<int> wanted;
+    wanted.reserve(kinds.size());
     for (const auto& [index, kind] : kinds) wanted.push_back(index);
     std::map<int, std::uint64_t> undecodable;  // per topic
     std::int64_t last_ns = std::numeric_limits<std::int64_t>::min();
