@@ -11,6 +11,7 @@
 
 #include "common/bag/bag.h"
 #include "common/core/index.h"
+#include "common/dds/bag_topics.h"
 #include "common/dds/cdr_codec.h"
 #include "common/dds/identity.h"
 #include "common/dds/qos.h"
@@ -35,10 +36,11 @@ fdds::DataWriterQos WriterQosOf(const std::vector<bag::QosProfile>& offered) {
   bag::QosProfile p;  // ROS 2's default: reliable, volatile, keep last 10
   p.depth = 10;
   if (!offered.empty()) p = offered.front();
-  q.reliability().kind =
-      p.reliability == 2 ? fdds::BEST_EFFORT_RELIABILITY_QOS : fdds::RELIABLE_RELIABILITY_QOS;
-  q.durability().kind =
-      p.durability == 1 ? fdds::TRANSIENT_LOCAL_DURABILITY_QOS : fdds::VOLATILE_DURABILITY_QOS;
+  q.reliability().kind = p.reliability == dds::kRmwBestEffort ? fdds::BEST_EFFORT_RELIABILITY_QOS
+                                                              : fdds::RELIABLE_RELIABILITY_QOS;
+  q.durability().kind = p.durability == dds::kRmwTransientLocal
+                            ? fdds::TRANSIENT_LOCAL_DURABILITY_QOS
+                            : fdds::VOLATILE_DURABILITY_QOS;
   q.history().kind = p.history == 2 ? fdds::KEEP_ALL_HISTORY_QOS : fdds::KEEP_LAST_HISTORY_QOS;
   q.history().depth = std::max(1, p.depth);
   return q;
